@@ -1,0 +1,71 @@
+"""Cart pole as a continuing problem (SPEC §1, thesis §4.2).
+
+| index | observation             | start / reset           |
+|-------|-------------------------|-------------------------|
+| 0     | cart position x (m)     | uniform [-0.05, 0.05]   |
+| 1     | cart velocity x_dot     | uniform [-0.05, 0.05]   |
+| 2     | pole angle theta (rad)  | uniform [-0.05, 0.05]   |
+| 3     | pole angular velocity   | uniform [-0.05, 0.05]   |
+
+Dynamics: Gymnasium's ``CartPole-v1`` (Euler integration) with a continuous
+force ``F = force_mag * clip(a, -1, 1)``.  Failure: ``|x| > failure_position`` or
+``|theta| > failure_angle``; reward -1 on the failing step, else 0.  On failure
+the next state is a fresh start state (the caller resets; ``step`` does not).
+Source: gymnasium/envs/classic_control/cartpole.py.
+"""
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+
+class CartPoleParams(NamedTuple):
+    gravity: float = 9.8
+    masscart: float = 1.0
+    masspole: float = 0.1
+    length: float = 0.5  # half the pole's length, as Gymnasium names it
+    tau: float = 0.02
+    force_mag: float = 1.0  # the thesis' value; Gymnasium's is 10.0
+    failure_position: float = 2.4
+    failure_angle: float = 12 * 2 * math.pi / 360
+    start_noise: float = 0.05
+
+
+STATE_NAMES = ("x", "x_dot", "theta", "theta_dot")
+
+
+@njit(cache=True)
+def cartpole_step(state, action, p):
+    """One Euler step from ``state`` (read-only) into a new array; returns (next, reward, terminal)."""
+    gravity, masscart, masspole, length, tau, force_mag = p[0], p[1], p[2], p[3], p[4], p[5]
+    total_mass = masspole + masscart
+    polemass_length = masspole * length
+    force = force_mag * min(max(action, -1.0), 1.0)
+    x, x_dot, theta, theta_dot = state[0], state[1], state[2], state[3]
+    costheta = math.cos(theta)
+    sintheta = math.sin(theta)
+    temp = (force + polemass_length * (theta_dot * theta_dot) * sintheta) / total_mass
+    thetaacc = (gravity * sintheta - costheta * temp) / (
+        length * (4.0 / 3.0 - masspole * (costheta * costheta) / total_mass)
+    )
+    xacc = temp - polemass_length * thetaacc * costheta / total_mass
+    nxt = np.empty(4)
+    nxt[0] = x + tau * x_dot
+    nxt[1] = x_dot + tau * xacc
+    nxt[2] = theta + tau * theta_dot
+    nxt[3] = theta_dot + tau * thetaacc
+    terminal = (
+        nxt[0] < -p[6] or nxt[0] > p[6] or nxt[2] < -p[7] or nxt[2] > p[7]
+    )
+    return nxt, (-1.0 if terminal else 0.0), terminal
+
+
+@njit(cache=True)
+def cartpole_reset(rng, p):
+    """A start state: every variable uniform in [-start_noise, start_noise] (4 draws)."""
+    s = np.empty(4)
+    for i in range(4):
+        s[i] = -p[8] + 2.0 * p[8] * rng.random()
+    return s

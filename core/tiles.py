@@ -1,0 +1,102 @@
+"""Tile coding of SPEC §2: a bias tile, every single variable and every pair.
+
+Variable ``i`` has range ``[lo_i, hi_i]`` split into ``n_i`` tiles of width
+``w_i``; values are clipped into the range.  A subspace ``S`` (the empty set, a
+variable, a pair) has ``k^|S|`` tilings, one per offset vector ``o`` with
+``o_i in 0..k-1``; in a tiling the cell of variable ``i`` is
+``floor((x_i - lo_i) / w_i + o_i / k)`` (``n_i + 1`` cells), and the tiling adds
+one active feature.
+
+Layout of the feature vector and of the active list (both in this order):
+index 0 the bias; then for each variable ``i`` its ``k`` tilings (offset ``o``
+ascending, ``n_i + 1`` cells each); then for each pair ``i < j`` (lexicographic)
+its ``k^2`` tilings, tiling ``m`` having ``o_i = m // k``, ``o_j = m % k``, cells
+numbered ``c_i * (n_j + 1) + c_j``.
+
+Each active feature of subspace ``S`` weighs ``k^(-|S| * exponent)``, and the
+active weights are scaled to unit L2 norm, so every subspace carries equal
+weight; the weights do not depend on the state, so they are computed once.
+"""
+
+import math
+from collections.abc import Mapping
+from typing import Any, NamedTuple
+
+import numpy as np
+from numba import njit
+
+from core.params import tile_variables
+
+
+class TileCoder(NamedTuple):
+    low: np.ndarray  # float64[d]
+    high: np.ndarray  # float64[d]
+    width: np.ndarray  # float64[d]
+    tiles: np.ndarray  # int64[d]
+    offsets: int
+    n_features: int
+    weights: np.ndarray  # float64[n_active], the weight of each active position
+
+    @property
+    def n_active(self) -> int:
+        return len(self.weights)
+
+
+def active_weights(n_vars: int, offsets: int, exponent: float, normalize: bool) -> np.ndarray:
+    """The weight of each active position (bias, singles, pairs) for any state."""
+    n_pairs = n_vars * (n_vars - 1) // 2
+    counts = [1, n_vars * offsets, n_pairs * offsets**2]
+    if not normalize:
+        return np.ones(sum(counts))
+    per = [1.0, float(offsets) ** -exponent, float(offsets) ** (-2 * exponent)]
+    w = np.concatenate([np.full(c, v) for c, v in zip(counts, per, strict=True)])
+    return w / math.sqrt(float(np.sum(w * w)))
+
+
+def make_tile_coder(env: str, resolved: Mapping[str, Any]) -> TileCoder:
+    """The tile coder of a resolved parameter set (see ``core.params``)."""
+    variables = tile_variables(env, resolved)
+    low = np.array([lo for lo, _, _ in variables])
+    high = np.array([hi for _, hi, _ in variables])
+    tiles = np.array([n for _, _, n in variables], dtype=np.int64)
+    k = int(resolved["offsets"])
+    cells = tiles + 1
+    n_features = 1 + k * int(cells.sum())
+    for i in range(len(cells)):
+        for j in range(i + 1, len(cells)):
+            n_features += k * k * int(cells[i] * cells[j])
+    weights = active_weights(
+        len(variables), k, resolved["tile_weight_exponent"], resolved["normalize_features"]
+    )
+    return TileCoder(low, high, (high - low) / tiles, tiles, k, n_features, weights)
+
+
+@njit(cache=True)
+def tile_indices(state, low, high, width, tiles, k, out):
+    """Write the active feature indices of ``state`` into ``out`` (int32[n_active])."""
+    d = state.shape[0]
+    cell = np.empty((d, k), dtype=np.int64)
+    for i in range(d):
+        x = min(max(state[i], low[i]), high[i])
+        scaled = (x - low[i]) / width[i]
+        for o in range(k):
+            c = int(math.floor(scaled + o / k))
+            cell[i, o] = min(max(c, 0), tiles[i])
+    out[0] = 0
+    pos = 1
+    base = 1
+    for i in range(d):
+        n = tiles[i] + 1
+        for o in range(k):
+            out[pos] = base + o * n + cell[i, o]
+            pos += 1
+        base += k * n
+    for i in range(d):
+        for j in range(i + 1, d):
+            nj = tiles[j] + 1
+            block = (tiles[i] + 1) * nj
+            for oi in range(k):
+                for oj in range(k):
+                    out[pos] = base + (oi * k + oj) * block + cell[i, oi] * nj + cell[j, oj]
+                    pos += 1
+            base += k * k * block

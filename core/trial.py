@@ -1,0 +1,91 @@
+"""``run_trial`` of SPEC §4: one configuration, one seed, one compiled loop."""
+
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from core.agents import CATV, DOUBLE_AC, run_agent
+from core.envs import ENV_CODES
+from core.errors import ParameterError
+from core.params import env_params, resolve_params
+from core.policy import initial_sigma_preference
+from core.tiles import TileCoder, make_tile_coder
+from core.traces import Group, make_group
+
+MAX_STEPS = 100_000_000
+MAX_CURVE_POINTS = 10_000
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    total_return: float
+    events: int
+    curve: np.ndarray
+    steps: int
+    seconds: float
+
+
+def trial_streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
+    """The agent's and the environment's independent generators of a seed."""
+    agent, env = np.random.SeedSequence(seed).spawn(2)
+    return np.random.Generator(np.random.PCG64(agent)), np.random.Generator(np.random.PCG64(env))
+
+
+def build_groups(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tuple[Group, Group]:
+    """The critic and actor trace groups with the initial weights of SPEC §3."""
+    n = r["n_types"]
+    double = algorithm == "double_ac"
+    fw = coder.weights
+    type_fw = np.ones_like(fw) if r.get("type_features") == "binary" else fw
+    critic_fw = [fw] * n + ([type_fw] if double else [])
+    actor_fw = [fw] * (2 * n) + ([type_fw] * n if double else [])
+    # every state's mean is the middle of its type's interval and its sigma W/8:
+    # a constant per feature, as the active weights sum to the same for every state
+    per_feature = 1.0 / fw.sum()
+    centres = -1.0 + (np.arange(n) + 0.5) * (2.0 / n)
+    actor_init = np.zeros(len(actor_fw))
+    actor_init[0 : 2 * n : 2] = centres * per_feature
+    actor_init[1 : 2 * n : 2] = initial_sigma_preference() * per_feature
+    thr = r["trace_threshold"]
+    critics = make_group(coder.n_features, np.array(critic_fw), r["lambda_w"], thr,
+                         np.zeros(len(critic_fw)))
+    actors = make_group(coder.n_features, np.array(actor_fw), r["lambda_theta"], thr, actor_init)
+    return critics, actors
+
+
+def run_trial(
+    env: str,
+    algorithm: str,
+    params: Mapping[str, Any] | None,
+    steps: int,
+    seed: int,
+    curve_points: int = 100,
+) -> TrialResult:
+    """Run one trial; the same inputs give bit-identical results in any process."""
+    r = resolve_params(env, algorithm, params)
+    if isinstance(steps, bool) or not isinstance(steps, int) or not 1 <= steps <= MAX_STEPS:
+        raise ParameterError("steps", f"must be an integer from 1 to {MAX_STEPS}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ParameterError("seed", "must be a non-negative integer")
+    if (isinstance(curve_points, bool) or not isinstance(curve_points, int)
+            or not 1 <= curve_points <= min(steps, MAX_CURVE_POINTS)):
+        raise ParameterError("curve_points", f"must be an integer from 1 to min(steps, {MAX_CURVE_POINTS})")
+    coder = make_tile_coder(env, r)
+    critics, actors = build_groups(algorithm, r, coder)
+    agent_rng, env_rng = trial_streams(seed)
+    alphas = np.array([r["alpha_theta"], r["alpha_w"], r.get("alpha_theta_hat", 0.0),
+                       r.get("alpha_w_hat", 0.0), r["alpha_r"]])
+    start = time.perf_counter()
+    total, events, curve = run_agent(
+        ENV_CODES[env], np.array(env_params(env, r), dtype=np.float64),
+        DOUBLE_AC if algorithm == "double_ac" else CATV, r["n_types"], r["truncated"],
+        r["reset_value"] == "zero", r["actor_step_scaling"] == "variance",
+        alphas, float(r.get("epsilon", 0.0)),
+        coder.low, coder.high, coder.width, coder.tiles, coder.offsets,
+        *critics, *actors,
+        steps, curve_points, agent_rng, env_rng,
+    )
+    return TrialResult(float(total), int(events), curve, steps, time.perf_counter() - start)
