@@ -107,9 +107,11 @@ def run_agent(
     low, high, width, tiles, offsets,
     c_wyp, c_fwk, c_ring_idx, c_ring_g, c_ring_b, c_ring_a, c_s, c_meta, c_pw, c_ipw,
     a_wyp, a_fwk, a_ring_idx, a_ring_g, a_ring_b, a_ring_a, a_s, a_meta, a_pw, a_ipw,
-    steps, curve_points, agent_rng, env_rng,
+    steps, curve_points, agent_rng, env_rng, record,
 ):
     """Run one trial; returns (total_return, events, curve).
+
+    ``record`` (float64[steps, 2], or 0 rows for none) receives each step's type and action.
 
     ``alphas`` = (alpha_theta, alpha_w, alpha_theta_hat, alpha_w_hat, alpha_r).
     """
@@ -160,6 +162,9 @@ def run_agent(
         hi = lo + type_width
         a, action = sample_action(mu_c[d], sigma[d], lo, hi, truncated, open_uniform(agent_rng))
 
+        if record.shape[0] > 0:
+            record[t, 0] = d
+            record[t, 1] = action
         nxt, reward, terminal = env_step(env, state, action, env_params)
         if terminal:
             events += 1

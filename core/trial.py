@@ -65,6 +65,19 @@ def run_trial(
     curve_points: int = 100,
 ) -> TrialResult:
     """Run one trial; the same inputs give bit-identical results in any process."""
+    return run_trial_recorded(env, algorithm, params, steps, seed, curve_points)[0]
+
+
+def run_trial_recorded(
+    env: str,
+    algorithm: str,
+    params: Mapping[str, Any] | None,
+    steps: int,
+    seed: int,
+    curve_points: int = 100,
+    record: bool = False,
+) -> tuple[TrialResult, np.ndarray]:
+    """``run_trial``, and with ``record`` each step's (type, action) as float64[steps, 2]."""
     r = resolve_params(env, algorithm, params)
     if isinstance(steps, bool) or not isinstance(steps, int) or not 1 <= steps <= MAX_STEPS:
         raise ParameterError("steps", f"must be an integer from 1 to {MAX_STEPS}")
@@ -78,6 +91,7 @@ def run_trial(
     agent_rng, env_rng = trial_streams(seed)
     alphas = np.array([r["alpha_theta"], r["alpha_w"], r.get("alpha_theta_hat", 0.0),
                        r.get("alpha_w_hat", 0.0), r["alpha_r"]])
+    actions = np.zeros((steps if record else 0, 2))
     start = time.perf_counter()
     total, events, curve = run_agent(
         ENV_CODES[env], np.array(env_params(env, r), dtype=np.float64),
@@ -86,6 +100,7 @@ def run_trial(
         alphas, float(r.get("epsilon", 0.0)),
         coder.low, coder.high, coder.width, coder.tiles, coder.offsets,
         *critics, *actors,
-        steps, curve_points, agent_rng, env_rng,
+        steps, curve_points, agent_rng, env_rng, actions,
     )
-    return TrialResult(float(total), int(events), curve, steps, time.perf_counter() - start)
+    seconds = time.perf_counter() - start
+    return TrialResult(float(total), int(events), curve, steps, seconds), actions

@@ -1,0 +1,92 @@
+"""The compiled agents against the plain reference of tests/reference/agents.py."""
+
+import numpy as np
+import pytest
+
+from core.trial import run_trial_recorded
+from tests.reference.agents import reference_trial
+
+STEPS = 2000
+# mountain car reaches its usual goal only after many thousand steps: a nearer
+# goal and larger steps exercise its terminal transitions within a short test
+BASE = {
+    "cartpole": {},
+    "mountaincar": {"alpha_w": 0.05, "alpha_theta": 0.1, "alpha_r": 0.0005, "goal_position": -0.3},
+}
+
+
+def base(env, algorithm):
+    """The test's fixed parameters.
+
+    On mountain car (reward -1 every step, so delta_hat < 0 for a long while) the
+    type level's softmax step on 289 binary features, 289 * alpha_theta_hat * |delta_hat|,
+    makes its update expanding: two runs that differ in the last bit double their
+    difference every step, and the type choices of any two correct implementations
+    part within a hundred steps.  The weighted type features keep it contracting, and
+    the binary ones are compared on cart pole, where delta_hat is small.
+    """
+    if env == "mountaincar" and algorithm == "double_ac":
+        return {**BASE[env], "type_features": "weighted"}
+    return BASE[env]
+LAMBDAS = [0.0, 0.75, 0.9375]
+
+
+def assert_same_trial(env, algorithm, params, steps=STEPS, seed=11):
+    fast, record = run_trial_recorded(env, algorithm, params, steps, seed, 10, record=True)
+    total, events, curve, ref_record = reference_trial(env, algorithm, params, steps, seed, 10)
+    assert np.array_equal(record[:, 0], ref_record[:, 0]), "a different action type was chosen"
+    np.testing.assert_allclose(record[:, 1], ref_record[:, 1], rtol=1e-9, atol=1e-12)
+    assert fast.total_return == total
+    assert fast.events == events
+    np.testing.assert_allclose(fast.curve, curve, rtol=1e-12)
+    return fast
+
+
+def _cases():
+    for env in ("cartpole", "mountaincar"):
+        for algorithm in ("ac", "catv", "double_ac"):
+            for truncated in (False, True):
+                for lam in LAMBDAS:
+                    yield env, algorithm, {"truncated": truncated, "lambda_w": lam, "lambda_theta": lam}
+
+
+@pytest.mark.parametrize(("env", "algorithm", "params"), list(_cases()))
+def test_agent_equals_reference(env, algorithm, params):
+    result = assert_same_trial(env, algorithm, {**base(env, algorithm), **params})
+    assert result.events > 0  # the terminal transition was exercised
+
+
+@pytest.mark.parametrize("env", ["cartpole", "mountaincar"])
+@pytest.mark.parametrize("algorithm", ["catv", "double_ac"])
+@pytest.mark.parametrize("n_types", [1, 3])
+@pytest.mark.parametrize("truncated", [False, True])
+def test_agent_equals_reference_with_n_types(env, algorithm, n_types, truncated):
+    assert_same_trial(env, algorithm, {**base(env, algorithm), "n_types": n_types, "truncated": truncated,
+                                       "lambda_theta": 0.75, "lambda_w": 0.9375}, steps=1000)
+
+
+@pytest.mark.parametrize(
+    "params",
+    [
+        {"reset_value": "zero"},
+        {"actor_step_scaling": "none"},
+        {"type_features": "weighted"},
+        {"normalize_features": False, "alpha_w": 1e-4, "alpha_theta": 1e-4},
+        {"trace_threshold": 0.001, "lambda_w": 0.99, "lambda_theta": 0.5},
+        {"alpha_theta_hat": 0.05, "alpha_w_hat": 0.0005},
+    ],
+)
+def test_options_equal_reference(params):
+    assert_same_trial("cartpole", "double_ac", params, steps=1000)
+
+
+def test_catv_exploration_extremes_equal_reference():
+    for epsilon in (0.0, 1.0):
+        assert_same_trial("cartpole", "catv", {"epsilon": epsilon}, steps=1000)
+
+
+def test_ac_is_catv_with_one_type():
+    ac, rec_ac = run_trial_recorded("cartpole", "ac", {}, 3000, 5, 10, record=True)
+    catv, rec_catv = run_trial_recorded("cartpole", "catv", {"n_types": 1}, 3000, 5, 10, record=True)
+    assert ac.total_return == catv.total_return
+    assert np.array_equal(rec_ac, rec_catv)
