@@ -23,7 +23,7 @@ ALGORITHMS = ("ac", "double_ac", "catv")
 
 # The largest weight table a trial may allocate (float64 entries, all learners):
 # a guard against grids that would exhaust a worker's memory.
-MAX_WEIGHTS = 60_000_000
+MAX_WEIGHTS = 30_000_000
 
 
 Check = Callable[[Any], str | None]

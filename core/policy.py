@@ -56,16 +56,16 @@ def ndtri(p):
         return -math.inf
     if p >= 1.0:
         return math.inf
+    if p > 0.5:
+        return -ndtri(1.0 - p)  # exact for p >= 1/2, and the lower tail keeps precision
     if p < _P_LOW:
         x = _tail(math.sqrt(-2.0 * math.log(p)))
-    elif p <= 1.0 - _P_LOW:
+    else:
         q = p - 0.5
         r = q * q
         x = (((((_A[0] * r + _A[1]) * r + _A[2]) * r + _A[3]) * r + _A[4]) * r + _A[5]) * q / (
             ((((_B[0] * r + _B[1]) * r + _B[2]) * r + _B[3]) * r + _B[4]) * r + 1.0
         )
-    else:
-        x = -_tail(math.sqrt(-2.0 * math.log1p(-p)))
     e = normal_cdf(x) - p
     u = e * SQRT2PI * math.exp(0.5 * x * x)
     return x - u / (1.0 + 0.5 * x * u)

@@ -1,0 +1,101 @@
+"""run_trial: reproducible across processes, seed-sensitive, and strict about its inputs."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import core
+from core.params import ParameterError, resolve_params
+
+SCRIPT = """
+import json, sys
+import core
+out = []
+for env, alg in [("cartpole", "double_ac"), ("mountaincar", "catv"), ("cartpole", "ac")]:
+    r = core.run_trial(env, alg, {"truncated": True}, 1500, 3, 15)
+    out.append([r.total_return, r.events, r.curve.tolist(), r.steps])
+print(json.dumps(out))
+"""
+
+
+def _in_fresh_process():
+    done = subprocess.run([sys.executable, "-c", SCRIPT], capture_output=True, text=True, check=True)
+    return json.loads(done.stdout)
+
+
+def test_identical_in_two_separate_processes():
+    first, second = _in_fresh_process(), _in_fresh_process()
+    assert first == second  # JSON floats round-trip exactly: bit-identical
+    here = core.run_trial("cartpole", "double_ac", {"truncated": True}, 1500, 3, 15)
+    assert [here.total_return, here.events, here.curve.tolist(), here.steps] == first[0]
+
+
+def test_different_seeds_differ():
+    curves = {tuple(core.run_trial("cartpole", "catv", {}, 2000, seed, 20).curve) for seed in range(5)}
+    assert len(curves) == 5
+
+
+def test_result_fields():
+    r = core.run_trial("mountaincar", "ac", {}, 1000, 0, curve_points=7)
+    assert r.steps == 1000 and r.curve.shape == (7,) and r.seconds > 0
+    assert r.total_return == -1000.0 + r.events  # reward -1 but on goals
+    assert r.curve[-1] == r.total_return / 1000
+
+
+@pytest.mark.parametrize(
+    ("env", "algorithm", "params", "name"),
+    [
+        ("cartpole", "ac", {"alpha_thta": 0.1}, "alpha_thta"),
+        ("cartpole", "ac", {"epsilon": 0.1}, "epsilon"),  # catv's, not ac's
+        ("cartpole", "catv", {"alpha_theta_hat": 0.1}, "alpha_theta_hat"),
+        ("mountaincar", "ac", {"force_mag": 2.0}, "force_mag"),
+        ("cartpole", "ac", {"alpha_w": 0.0}, "alpha_w"),
+        ("cartpole", "ac", {"alpha_w": float("inf")}, "alpha_w"),
+        ("cartpole", "ac", {"alpha_r": -1}, "alpha_r"),
+        ("cartpole", "ac", {"lambda_w": 1.0}, "lambda_w"),
+        ("cartpole", "ac", {"lambda_theta": -0.1}, "lambda_theta"),
+        ("cartpole", "catv", {"epsilon": 1.5}, "epsilon"),
+        ("cartpole", "catv", {"n_types": 0}, "n_types"),
+        ("cartpole", "catv", {"n_types": 2.5}, "n_types"),
+        ("cartpole", "ac", {"n_types": 2}, "n_types"),
+        ("cartpole", "ac", {"truncated": "yes"}, "truncated"),
+        ("cartpole", "ac", {"alpha_w": "0.1"}, "alpha_w"),
+        ("cartpole", "ac", {"alpha_w": True}, "alpha_w"),
+        ("cartpole", "ac", {"actor_step_scaling": "natural"}, "actor_step_scaling"),
+        ("cartpole", "ac", {"low_x": 5.0}, "high_x"),
+        ("cartpole", "ac", {"offsets": 64}, "offsets"),  # too many weights
+        ("pendulum", "ac", {}, "env"),
+        ("cartpole", "sarsa", {}, "algorithm"),
+    ],
+)
+def test_bad_parameters_are_refused_by_name(env, algorithm, params, name):
+    with pytest.raises(ParameterError) as err:
+        resolve_params(env, algorithm, params)
+    assert err.value.name == name
+    assert name in str(err.value)
+
+
+@pytest.mark.parametrize(("field", "value"), [("steps", 0), ("steps", 1.5), ("seed", -1),
+                                              ("curve_points", 0), ("curve_points", 2000)])
+def test_bad_trial_arguments_are_refused(field, value):
+    args = {"steps": 1000, "seed": 0, "curve_points": 10, field: value}
+    with pytest.raises(ParameterError, match=field):
+        core.run_trial("cartpole", "ac", {}, **args)
+
+
+def test_resolved_parameters_are_complete():
+    r = resolve_params("cartpole", "double_ac", {"alpha_r": 1})
+    assert r["alpha_r"] == 1.0 and isinstance(r["alpha_r"], float)
+    assert r["force_mag"] == 1.0 and r["offsets"] == 10 and r["tiles_x_dot"] == 20
+    assert r["alpha_theta_hat"] == 0.01 and "epsilon" not in r
+    assert resolve_params("cartpole", "ac")["n_types"] == 1
+    assert list(r) == sorted(r)
+    # resolving is idempotent: the stored parameters reproduce the trial
+    assert resolve_params("cartpole", "double_ac", r) == r
+    np.testing.assert_equal(
+        core.run_trial("cartpole", "double_ac", r, 500, 1, 5).curve,
+        core.run_trial("cartpole", "double_ac", {"alpha_r": 1}, 500, 1, 5).curve,
+    )
