@@ -29,8 +29,8 @@ from core.policy import (
     sample_action,
     sampling_variance,
 )
-from core.tiles import tile_indices
-from core.traces import group_step, group_values
+from core.tiles import tile_indices_into
+from core.traces import add_pending, committed_values, move_to, step_group
 
 CATV = 0
 DOUBLE_AC = 1
@@ -58,12 +58,13 @@ def env_reset(env, rng, env_params):
 
 
 @njit(cache=True)
-def choose_greedy_type(values, epsilon, rng):
-    """Epsilon-greedy over the type values, ties broken uniformly at random."""
-    n = values.shape[0]
+def choose_greedy_type(values, n, epsilon, rng):
+    """Epsilon-greedy over the type values values[:n], ties broken uniformly at random."""
     if rng.random() < epsilon:
         return min(int(rng.random() * n), n - 1)
-    best = values.max()
+    best = values[0]
+    for i in range(1, n):
+        best = max(best, values[i])
     ties = 0
     for i in range(n):
         if values[i] == best:
@@ -80,13 +81,17 @@ def choose_greedy_type(values, epsilon, rng):
 
 
 @njit(cache=True)
-def softmax(prefs, out):
-    m = prefs.max()
+def softmax(prefs, first, out):
+    """out = softmax(prefs[first:first + len(out)])."""
+    n = out.shape[0]
+    m = prefs[first]
+    for d in range(1, n):
+        m = max(m, prefs[first + d])
     total = 0.0
-    for d in range(prefs.shape[0]):
-        out[d] = math.exp(prefs[d] - m)
+    for d in range(n):
+        out[d] = math.exp(prefs[first + d] - m)
         total += out[d]
-    for d in range(prefs.shape[0]):
+    for d in range(n):
         out[d] /= total
 
 
@@ -105,31 +110,35 @@ def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon,
     low, high, width, tiles, offsets,
-    c_wyp, c_fwk, c_ring_idx, c_ring_g, c_ring_b, c_ring_a, c_s, c_meta, c_pw, c_ipw,
-    a_wyp, a_fwk, a_ring_idx, a_ring_g, a_ring_b, a_ring_a, a_s, a_meta, a_pw, a_ipw,
+    ring_idx, count, sizes,
+    c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw,
+    a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw,
     steps, curve_points, agent_rng, env_rng, record,
 ):
     """Run one trial; returns (total_return, events, curve).
 
-    ``record`` (float64[steps, 2], or 0 rows for none) receives each step's type and action.
-
     ``alphas`` = (alpha_theta, alpha_w, alpha_theta_hat, alpha_w_hat, alpha_r).
+    ``record`` (float64[steps, 2], or 0 rows for none) receives each step's type and action.
     """
     alpha_theta, alpha_w, alpha_theta_hat, alpha_w_hat, alpha_r = (
         alphas[0], alphas[1], alphas[2], alphas[3], alphas[4],
     )
     n = n_types
     double = algorithm == DOUBLE_AC
-    n_active = c_fwk.shape[1]
-    n_c = c_wyp.shape[1]
-    n_a = a_wyp.shape[1]
+    n_c = c_w.shape[1]
+    n_a = a_w.shape[1]
+    len_c = c_pw.shape[0]
+    len_a = a_pw.shape[0]
+    ring = ring_idx.shape[1]
     type_width = 2.0 / n
 
-    idx = np.empty(n_active, dtype=np.int32)
-    idx_next = np.empty(n_active, dtype=np.int32)
-    v_now = np.zeros(n_c)
-    v_next = np.zeros(n_c)
-    pref = np.zeros(n_a)
+    v_now = np.zeros(n_c)  # critic values at s
+    v_next = np.zeros(n_c)  # critic values at s'
+    pref = np.zeros(n_a)  # actor preferences at s
+    c_comm = np.zeros(n_c)  # committed parts of the values at the current state
+    a_comm = np.zeros(n_a)
+    c_comm_next = np.zeros(n_c)
+    a_comm_next = np.zeros(n_a)
     probs = np.ones(n)
     sigma = np.empty(n)
     mu_c = np.empty(n)
@@ -138,22 +147,38 @@ def run_agent(
     a_g = np.zeros(n_a)
     a_step = np.zeros(n_a)
     curve = np.zeros(curve_points)
+    c_scratch = np.zeros((3, n_c))
+    a_scratch = np.zeros((3, n_a))
 
+    n_active = ring_idx.shape[0]
+    idx = np.empty(n_active, dtype=np.int32)  # the current state's active features
+    idx_next = np.empty(n_active, dtype=np.int32)
+    cell = np.empty((low.shape[0], offsets), dtype=np.int64)
     state = env_reset(env, env_rng, env_params)
-    tile_indices(state, low, high, width, tiles, offsets, idx)
+    tile_indices_into(state, low, high, width, tiles, offsets, idx, cell)
+    for p in range(n_active):
+        ring_idx[p, 0] = idx[p]
+    for cls in range(3):
+        count[cls, 0] = sizes[cls]
+    committed_values(c_w, c_cw, sizes, idx, c_comm)
+    committed_values(a_w, a_cw, sizes, idx, a_comm)
     r_bar = 0.0
     total = 0.0
     events = 0
     next_point = 0
     for t in range(steps):
         # values and preferences at s under the current weights
-        group_values(c_wyp, c_s, c_fwk, idx, v_now)
-        group_values(a_wyp, a_s, a_fwk, idx, pref)
+        for k in range(n_c):
+            v_now[k] = c_comm[k]
+        add_pending(c_ring_g, c_ring_c, c_cw2, count, t - len_c + 1, t - 1, v_now)
+        for k in range(n_a):
+            pref[k] = a_comm[k]
+        add_pending(a_ring_g, a_ring_c, a_cw2, count, t - len_a + 1, t - 1, pref)
         if double:
-            softmax(pref[2 * n:], probs)
+            softmax(pref, 2 * n, probs)
             d = choose_softmax_type(probs, agent_rng.random()) if n > 1 else 0
         else:
-            d = choose_greedy_type(v_now[:n], epsilon, agent_rng) if n > 1 else 0
+            d = choose_greedy_type(v_now, n, epsilon, agent_rng) if n > 1 else 0
         for i in range(n):
             lo = -1.0 + i * type_width
             sigma[i] = actor_sigma(pref[2 * i + 1], type_width)
@@ -161,24 +186,32 @@ def run_agent(
         lo = -1.0 + d * type_width
         hi = lo + type_width
         a, action = sample_action(mu_c[d], sigma[d], lo, hi, truncated, open_uniform(agent_rng))
-
         if record.shape[0] > 0:
             record[t, 0] = d
             record[t, 1] = action
+
         nxt, reward, terminal = env_step(env, state, action, env_params)
         if terminal:
             events += 1
             nxt = env_reset(env, env_rng, env_params)
-        tile_indices(nxt, low, high, width, tiles, offsets, idx_next)
-        group_values(c_wyp, c_s, c_fwk, idx_next, v_next)
+        tile_indices_into(nxt, low, high, width, tiles, offsets, idx_next, cell)
+        move_to(ring_idx, count, sizes, t, idx, idx_next)
+        committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)
+        committed_values(a_w, a_cw, sizes, idx_next, a_comm_next)
+        for k in range(n_c):
+            v_next[k] = c_comm_next[k]
+        add_pending(c_ring_g, c_ring_c, c_cw2, count, t - len_c + 1, t - 1, v_next)
         if terminal and reset_zero:
-            v_next[:] = 0.0
+            for k in range(n_c):
+                v_next[k] = 0.0
 
         if double:
             target = v_next[d]
             delta_hat = reward - r_bar + v_next[n] - v_now[n]
         else:
-            target = v_next[:n].max()
+            target = v_next[0]
+            for i in range(1, n):
+                target = max(target, v_next[i])
             delta_hat = 0.0
         delta = reward - r_bar + target - v_now[d]
         r_bar += alpha_r * delta
@@ -190,8 +223,8 @@ def run_agent(
         if double:
             c_g[n] = 1.0
             c_step[n] = alpha_w_hat * delta_hat
-        group_step(c_wyp, c_fwk, c_ring_idx, c_ring_g, c_ring_b, c_ring_a, c_s, c_meta,
-                   c_pw, c_ipw, t, idx, c_g, c_step)
+        step_group(c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, ring_idx, count, sizes, t, c_g, c_step,
+                   c_comm_next, c_scratch)
 
         for k in range(n_a):
             a_g[k] = 0.0
@@ -209,8 +242,8 @@ def run_agent(
             for e in range(n):
                 a_g[2 * n + e] = (1.0 if e == d else 0.0) - probs[e]
                 a_step[2 * n + e] = alpha_theta_hat * delta_hat
-        group_step(a_wyp, a_fwk, a_ring_idx, a_ring_g, a_ring_b, a_ring_a, a_s, a_meta,
-                   a_pw, a_ipw, t, idx, a_g, a_step)
+        step_group(a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, ring_idx, count, sizes, t, a_g, a_step,
+                   a_comm_next, a_scratch)
 
         total += reward
         while next_point < curve_points and (next_point + 1) * steps // curve_points == t + 1:
@@ -218,4 +251,6 @@ def run_agent(
             next_point += 1
         state = nxt
         idx, idx_next = idx_next, idx
+        c_comm, c_comm_next = c_comm_next, c_comm
+        a_comm, a_comm_next = a_comm_next, a_comm
     return total, events, curve

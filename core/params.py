@@ -23,7 +23,7 @@ ALGORITHMS = ("ac", "double_ac", "catv")
 
 # The largest weight table a trial may allocate (float64 entries, all learners):
 # a guard against grids that would exhaust a worker's memory.
-MAX_WEIGHTS = 30_000_000
+MAX_WEIGHTS = 20_000_000
 
 
 Check = Callable[[Any], str | None]
@@ -257,8 +257,7 @@ def learner_count(algorithm: str, n_types: int) -> int:
 
 def weight_count(env: str, algorithm: str, r: Mapping[str, Any]) -> int:
     n_types = 1 if algorithm == "ac" else r["n_types"]
-    # three numbers per weight: see core.traces
-    return 3 * feature_count(env, r) * learner_count(algorithm, n_types)
+    return feature_count(env, r) * learner_count(algorithm, n_types)
 
 
 def env_params(env: str, r: Mapping[str, Any]) -> CartPoleParams | MountainCarParams:

@@ -56,19 +56,21 @@ def ndtri(p):
         return -math.inf
     if p >= 1.0:
         return math.inf
-    if p > 0.5:
-        return -ndtri(1.0 - p)  # exact for p >= 1/2, and the lower tail keeps precision
-    if p < _P_LOW:
-        x = _tail(math.sqrt(-2.0 * math.log(p)))
+    # the lower half, where the tail keeps precision; 1 - p is exact for p >= 1/2
+    upper = p > 0.5
+    q = 1.0 - p if upper else p
+    if q < _P_LOW:
+        x = _tail(math.sqrt(-2.0 * math.log(q)))
     else:
-        q = p - 0.5
-        r = q * q
-        x = (((((_A[0] * r + _A[1]) * r + _A[2]) * r + _A[3]) * r + _A[4]) * r + _A[5]) * q / (
+        h = q - 0.5
+        r = h * h
+        x = (((((_A[0] * r + _A[1]) * r + _A[2]) * r + _A[3]) * r + _A[4]) * r + _A[5]) * h / (
             ((((_B[0] * r + _B[1]) * r + _B[2]) * r + _B[3]) * r + _B[4]) * r + 1.0
         )
-    e = normal_cdf(x) - p
+    e = normal_cdf(x) - q
     u = e * SQRT2PI * math.exp(0.5 * x * x)
-    return x - u / (1.0 + 0.5 * x * u)
+    x = x - u / (1.0 + 0.5 * x * u)
+    return -x if upper else x
 
 
 @njit(cache=True)

@@ -15,7 +15,8 @@ numbered ``c_i * (n_j + 1) + c_j``.
 
 Each active feature of subspace ``S`` weighs ``k^(-|S| * exponent)``, and the
 active weights are scaled to unit L2 norm, so every subspace carries equal
-weight; the weights do not depend on the state, so they are computed once.
+weight.  The weights do not depend on the state: there are three *classes* of
+active position (bias, single, pair), each with one weight.
 """
 
 import math
@@ -35,22 +36,30 @@ class TileCoder(NamedTuple):
     tiles: np.ndarray  # int64[d]
     offsets: int
     n_features: int
-    weights: np.ndarray  # float64[n_active], the weight of each active position
+    sizes: np.ndarray  # int64[3]: active positions per weight class (bias, singles, pairs)
+    class_weights: np.ndarray  # float64[3]: the weight of each class
 
     @property
     def n_active(self) -> int:
-        return len(self.weights)
+        return int(self.sizes.sum())
+
+    @property
+    def weights(self) -> np.ndarray:
+        """The weight of each active position, in the order of ``tile_indices``."""
+        return np.repeat(self.class_weights, self.sizes)
 
 
-def active_weights(n_vars: int, offsets: int, exponent: float, normalize: bool) -> np.ndarray:
-    """The weight of each active position (bias, singles, pairs) for any state."""
-    n_pairs = n_vars * (n_vars - 1) // 2
-    counts = [1, n_vars * offsets, n_pairs * offsets**2]
+def class_sizes(n_vars: int, offsets: int) -> np.ndarray:
+    """Active positions of each weight class: the bias, the single variables, the pairs."""
+    return np.array([1, n_vars * offsets, n_vars * (n_vars - 1) // 2 * offsets**2], dtype=np.int64)
+
+
+def class_weights(n_vars: int, offsets: int, exponent: float, normalize: bool) -> np.ndarray:
+    """The weight of an active feature of each class; the same for every state."""
     if not normalize:
-        return np.ones(sum(counts))
-    per = [1.0, float(offsets) ** -exponent, float(offsets) ** (-2 * exponent)]
-    w = np.concatenate([np.full(c, v) for c, v in zip(counts, per, strict=True)])
-    return w / math.sqrt(float(np.sum(w * w)))
+        return np.ones(3)
+    per = np.array([1.0, float(offsets) ** -exponent, float(offsets) ** (-2 * exponent)])
+    return per / math.sqrt(float(np.sum(class_sizes(n_vars, offsets) * per * per)))
 
 
 def make_tile_coder(env: str, resolved: Mapping[str, Any]) -> TileCoder:
@@ -65,17 +74,24 @@ def make_tile_coder(env: str, resolved: Mapping[str, Any]) -> TileCoder:
     for i in range(len(cells)):
         for j in range(i + 1, len(cells)):
             n_features += k * k * int(cells[i] * cells[j])
-    weights = active_weights(
+    weights = class_weights(
         len(variables), k, resolved["tile_weight_exponent"], resolved["normalize_features"]
     )
-    return TileCoder(low, high, (high - low) / tiles, tiles, k, n_features, weights)
+    return TileCoder(low, high, (high - low) / tiles, tiles, k, n_features,
+                     class_sizes(len(variables), k), weights)
 
 
 @njit(cache=True)
 def tile_indices(state, low, high, width, tiles, k, out):
     """Write the active feature indices of ``state`` into ``out`` (int32[n_active])."""
+    cell = np.empty((state.shape[0], k), dtype=np.int64)
+    tile_indices_into(state, low, high, width, tiles, k, out, cell)
+
+
+@njit(cache=True)
+def tile_indices_into(state, low, high, width, tiles, k, out, cell):
+    """``tile_indices`` with the scratch array ``cell`` (int64[d, k]) given: no allocation."""
     d = state.shape[0]
-    cell = np.empty((d, k), dtype=np.int64)
     for i in range(d):
         x = min(max(state[i], low[i]), high[i])
         scaled = (x - low[i]) / width[i]

@@ -13,7 +13,7 @@ from core.errors import ParameterError
 from core.params import env_params, resolve_params
 from core.policy import initial_sigma_preference
 from core.tiles import TileCoder, make_tile_coder
-from core.traces import Group, make_group
+from core.traces import Group, History, make_group, make_history, trace_length
 
 MAX_STEPS = 100_000_000
 MAX_CURVE_POINTS = 10_000
@@ -34,26 +34,30 @@ def trial_streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
     return np.random.Generator(np.random.PCG64(agent)), np.random.Generator(np.random.PCG64(env))
 
 
-def build_groups(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tuple[Group, Group]:
-    """The critic and actor trace groups with the initial weights of SPEC §3."""
+def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tuple[History, Group, Group]:
+    """The shared history and the critic and actor groups, with the initial weights of SPEC §3."""
     n = r["n_types"]
     double = algorithm == "double_ac"
-    fw = coder.weights
-    type_fw = np.ones_like(fw) if r.get("type_features") == "binary" else fw
-    critic_fw = [fw] * n + ([type_fw] if double else [])
-    actor_fw = [fw] * (2 * n) + ([type_fw] * n if double else [])
+    cw = coder.class_weights
+    type_cw = np.ones(3) if r.get("type_features") == "binary" else cw
+    critic_cw = [cw] * n + ([type_cw] if double else [])
+    actor_cw = [cw] * (2 * n) + ([type_cw] * n if double else [])
     # every state's mean is the middle of its type's interval and its sigma W/8:
     # a constant per feature, as the active weights sum to the same for every state
-    per_feature = 1.0 / fw.sum()
+    per_feature = 1.0 / float(coder.weights.sum())
     centres = -1.0 + (np.arange(n) + 0.5) * (2.0 / n)
-    actor_init = np.zeros(len(actor_fw))
+    actor_init = np.zeros(len(actor_cw))
     actor_init[0 : 2 * n : 2] = centres * per_feature
     actor_init[1 : 2 * n : 2] = initial_sigma_preference() * per_feature
     thr = r["trace_threshold"]
-    critics = make_group(coder.n_features, np.array(critic_fw), r["lambda_w"], thr,
-                         np.zeros(len(critic_fw)))
-    actors = make_group(coder.n_features, np.array(actor_fw), r["lambda_theta"], thr, actor_init)
-    return critics, actors
+    longest = max(trace_length(r["lambda_w"], thr), trace_length(r["lambda_theta"], thr))
+    history = make_history(coder.n_active, coder.sizes, longest)
+    ring = history.ring_idx.shape[1]
+    critics = make_group(coder.n_features, np.array(critic_cw), r["lambda_w"], thr, ring,
+                         np.zeros(len(critic_cw)))
+    actors = make_group(coder.n_features, np.array(actor_cw), r["lambda_theta"], thr, ring,
+                        actor_init)
+    return history, critics, actors
 
 
 def run_trial(
@@ -87,7 +91,7 @@ def run_trial_recorded(
             or not 1 <= curve_points <= min(steps, MAX_CURVE_POINTS)):
         raise ParameterError("curve_points", f"must be an integer from 1 to min(steps, {MAX_CURVE_POINTS})")
     coder = make_tile_coder(env, r)
-    critics, actors = build_groups(algorithm, r, coder)
+    history, critics, actors = build_learners(algorithm, r, coder)
     agent_rng, env_rng = trial_streams(seed)
     alphas = np.array([r["alpha_theta"], r["alpha_w"], r.get("alpha_theta_hat", 0.0),
                        r.get("alpha_w_hat", 0.0), r["alpha_r"]])
@@ -99,7 +103,7 @@ def run_trial_recorded(
         r["reset_value"] == "zero", r["actor_step_scaling"] == "variance",
         alphas, float(r.get("epsilon", 0.0)),
         coder.low, coder.high, coder.width, coder.tiles, coder.offsets,
-        *critics, *actors,
+        *history, *critics, *actors,
         steps, curve_points, agent_rng, env_rng, actions,
     )
     seconds = time.perf_counter() - start

@@ -66,7 +66,7 @@ def test_result_fields():
         ("cartpole", "ac", {"alpha_w": True}, "alpha_w"),
         ("cartpole", "ac", {"actor_step_scaling": "natural"}, "actor_step_scaling"),
         ("cartpole", "ac", {"low_x": 5.0}, "high_x"),
-        ("cartpole", "ac", {"offsets": 64}, "offsets"),  # too many weights
+        ("cartpole", "ac", {"offsets": 64, "tiles_theta": 100}, "offsets"),  # too many weights
         ("pendulum", "ac", {}, "env"),
         ("cartpole", "sarsa", {}, "algorithm"),
     ],

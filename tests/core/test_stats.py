@@ -1,0 +1,116 @@
+"""The statistics against SciPy called directly, on random and degenerate samples."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy import stats as sp
+
+from core.stats import best, compare, significance_table, summarize
+
+
+def scipy_choice(a, b, alpha=0.05):
+    """The thesis' procedure, spelled out with SciPy."""
+    normal = [len(x) >= 3 and sp.shapiro(x).pvalue > alpha for x in (a, b)]
+    var_p = (sp.bartlett(a, b) if all(normal) else sp.levene(a, b)).pvalue
+    equal = var_p >= alpha
+    return normal, var_p, equal, sp.ttest_ind(a, b, equal_var=equal).pvalue
+
+
+def samples():
+    rng = np.random.default_rng(0)
+    for _ in range(60):
+        n_a, n_b = rng.integers(3, 40, size=2)
+        kind = rng.integers(3)
+        if kind == 0:
+            yield rng.normal(0, 1, n_a), rng.normal(rng.uniform(-1, 1), rng.uniform(0.2, 5), n_b)
+        elif kind == 1:
+            yield rng.exponential(2, n_a), rng.normal(2, 1, n_b)
+        else:
+            yield -rng.integers(0, 400, n_a).astype(float), -rng.integers(100, 300, n_b).astype(float)
+
+
+@pytest.mark.parametrize(("a", "b"), list(samples()))
+def test_compare_equals_scipy(a, b):
+    c = compare(a, b)
+    normal, var_p, equal, p = scipy_choice(a, b)
+    assert [c.normal_a, c.normal_b] == normal
+    assert c.shapiro_p_a == sp.shapiro(a).pvalue
+    assert c.variance_test == ("bartlett" if all(normal) else "levene")
+    assert c.variance_p == var_p
+    assert c.equal_var == equal and c.test == ("student" if equal else "welch")
+    assert c.p_value == p
+    assert c.significant == (p < 0.05)
+    assert c.mean_a == np.mean(a)
+
+
+def test_every_branch_is_exercised():
+    tests = {(c.variance_test, c.test) for c in (compare(a, b) for a, b in samples())}
+    assert tests == {("bartlett", "student"), ("bartlett", "welch"), ("levene", "student"), ("levene", "welch")}
+
+
+def test_summary_equals_numpy():
+    x = np.array([-3.0, -7.0, -1.0, -12.0])
+    s = summarize(x)
+    assert (s.n, s.mean) == (4, -5.75)
+    assert s.sd == pytest.approx(np.std(x, ddof=1), rel=1e-15)
+    assert s.se == pytest.approx(sp.sem(x), rel=1e-15)
+
+
+def test_summary_degenerate():
+    assert summarize([]) == summarize(np.array([]))
+    assert summarize([]).mean is None
+    one = summarize([4.0])
+    assert (one.mean, one.sd, one.se) == (4.0, None, None)
+    assert summarize([2.0, 2.0]).sd == 0.0
+
+
+def no_nan(c):
+    for v in vars(c).values():
+        if isinstance(v, float):
+            assert math.isfinite(v)
+    json.dumps(vars(c), allow_nan=False)
+
+
+DEGENERATE = [
+    ([5.0] * 10, [5.0] * 10, 1.0, False),  # identical constants
+    ([5.0] * 10, [6.0] * 10, 0.0, True),  # distinct constants: a difference without noise
+    ([0.0] * 30, list(np.linspace(-3, 3, 30)), None, None),  # constant vs spread: SciPy decides
+    ([1.0, 2.0], [3.0, 5.0], None, None),  # n < 3: Levene and SciPy's t-test
+    ([1.0], [1.0, 2.0, 3.0], None, None),  # one value: Levene and Student still defined
+    ([1.0], [2.0], 1.0, False),  # a single value each: no evidence
+    ([], [1.0, 2.0, 3.0], 1.0, False),
+]
+
+
+@pytest.mark.parametrize(("a", "b", "p", "significant"), DEGENERATE)
+def test_degenerate_samples_have_defined_answers(a, b, p, significant):
+    c = compare(a, b)
+    no_nan(c)
+    if p is None:  # SciPy gives a finite answer: it is the one used
+        with np.errstate(all="ignore"):
+            assert c.p_value == sp.ttest_ind(a, b, equal_var=c.equal_var).pvalue
+            variance_test = sp.bartlett if c.variance_test == "bartlett" else sp.levene
+            assert c.variance_p == variance_test(a, b).pvalue
+    else:
+        assert (c.p_value, c.significant) == (p, significant)
+
+
+def test_constant_sample_is_normal_like_scipy():
+    c = compare([3.0] * 5, [1.0, 2.0, 4.0, 3.0, 5.0])
+    assert c.normal_a and c.shapiro_p_a == 1.0
+
+
+def test_table_and_best():
+    rng = np.random.default_rng(1)
+    data = {f"c{i}": rng.normal(i, 1, 10) for i in range(4)}
+    rows = significance_table(data, alpha=0.01)
+    assert [(a, b) for a, b, _ in rows] == [("c0", "c1"), ("c0", "c2"), ("c0", "c3"),
+                                             ("c1", "c2"), ("c1", "c3"), ("c2", "c3")]
+    for a, b, c in rows:
+        assert c.p_value == compare(data[a], data[b], 0.01).p_value
+        assert c.significant == (c.p_value < 0.01)
+    assert best(data) == "c3"
+    with pytest.raises(ValueError):
+        compare([1.0, 2.0], [3.0, 4.0], alpha=1.5)
