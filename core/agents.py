@@ -30,7 +30,15 @@ from core.policy import (
     sampling_variance,
 )
 from core.tiles import tile_indices_into
-from core.traces import add_pending, committed_values, move_to, step_group
+from core.traces import (
+    COMMIT_EVERY,
+    add_pending,
+    commit_group,
+    committed_values,
+    move_to,
+    moved_committed_values,
+    step_group,
+)
 
 CATV = 0
 DOUBLE_AC = 1
@@ -110,9 +118,9 @@ def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon,
     low, high, width, tiles, offsets,
-    ring_idx, count, sizes,
-    c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw,
-    a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw,
+    ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+    c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
+    a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, a_done,
     steps, curve_points, agent_rng, env_rng, record,
 ):
     """Run one trial; returns (total_return, events, curve).
@@ -129,7 +137,6 @@ def run_agent(
     n_a = a_w.shape[1]
     len_c = c_pw.shape[0]
     len_a = a_pw.shape[0]
-    ring = ring_idx.shape[1]
     type_width = 2.0 / n
 
     v_now = np.zeros(n_c)  # critic values at s
@@ -147,8 +154,6 @@ def run_agent(
     a_g = np.zeros(n_a)
     a_step = np.zeros(n_a)
     curve = np.zeros(curve_points)
-    c_scratch = np.zeros((3, n_c))
-    a_scratch = np.zeros((3, n_a))
 
     n_active = ring_idx.shape[0]
     idx = np.empty(n_active, dtype=np.int32)  # the current state's active features
@@ -170,10 +175,10 @@ def run_agent(
         # values and preferences at s under the current weights
         for k in range(n_c):
             v_now[k] = c_comm[k]
-        add_pending(c_ring_g, c_ring_c, c_cw2, count, t - len_c + 1, t - 1, v_now)
+        add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_now)
         for k in range(n_a):
             pref[k] = a_comm[k]
-        add_pending(a_ring_g, a_ring_c, a_cw2, count, t - len_a + 1, t - 1, pref)
+        add_pending(a_ring_g, a_ring_c, a_cw2, count, a_done[0] + 1, t - 1, pref)
         if double:
             softmax(pref, 2 * n, probs)
             d = choose_softmax_type(probs, agent_rng.random()) if n > 1 else 0
@@ -195,12 +200,13 @@ def run_agent(
             events += 1
             nxt = env_reset(env, env_rng, env_params)
         tile_indices_into(nxt, low, high, width, tiles, offsets, idx_next, cell)
-        move_to(ring_idx, count, sizes, t, idx, idx_next)
-        committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)
-        committed_values(a_w, a_cw, sizes, idx_next, a_comm_next)
+        m = move_to(ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+                    t, idx, idx_next)
+        moved_committed_values(c_w, c_cw, sizes, changed, m, idx, idx_next, c_comm, c_comm_next)
+        moved_committed_values(a_w, a_cw, sizes, changed, m, idx, idx_next, a_comm, a_comm_next)
         for k in range(n_c):
             v_next[k] = c_comm_next[k]
-        add_pending(c_ring_g, c_ring_c, c_cw2, count, t - len_c + 1, t - 1, v_next)
+        add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_next)
         if terminal and reset_zero:
             for k in range(n_c):
                 v_next[k] = 0.0
@@ -223,8 +229,7 @@ def run_agent(
         if double:
             c_g[n] = 1.0
             c_step[n] = alpha_w_hat * delta_hat
-        step_group(c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, ring_idx, count, sizes, t, c_g, c_step,
-                   c_comm_next, c_scratch)
+        step_group(c_ring_g, c_ring_c, c_pw, t, c_g, c_step)
 
         for k in range(n_a):
             a_g[k] = 0.0
@@ -242,8 +247,14 @@ def run_agent(
             for e in range(n):
                 a_g[2 * n + e] = (1.0 if e == d else 0.0) - probs[e]
                 a_step[2 * n + e] = alpha_theta_hat * delta_hat
-        step_group(a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, ring_idx, count, sizes, t, a_g, a_step,
-                   a_comm_next, a_scratch)
+        step_group(a_ring_g, a_ring_c, a_pw, t, a_g, a_step)
+        if (t + 1) % COMMIT_EVERY == 0:
+            commit_group(c_w, c_cw, sizes, c_ring_g, c_ring_c, c_done, ring_idx,
+                         ev_pos, ev_old, ev_new, ev_start, t - len_c + 1)
+            commit_group(a_w, a_cw, sizes, a_ring_g, a_ring_c, a_done, ring_idx,
+                         ev_pos, ev_old, ev_new, ev_start, t - len_a + 1)
+            committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)
+            committed_values(a_w, a_cw, sizes, idx_next, a_comm_next)
 
         total += reward
         while next_point < curve_points and (next_point + 1) * steps // curve_points == t + 1:

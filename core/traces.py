@@ -4,27 +4,35 @@ SPEC §3: each learner keeps ``z_t = sum_{k<L} lambda^k v_{t-k}`` with
 ``v_j = g_j x(s_j)`` and steps ``w <- w + step_t z_t`` (``step_t`` = step size
 times TD error).  Looping over the L stored vectors every step costs
 O(L x active features).  Regrouped by vector, the same sum says that ``v_j``
-adds ``c_j v_j`` to ``w`` in all, with ``c_j = sum_{t=j}^{j+L-1} step_t lambda^(t-j)``.
-So each learner keeps
+adds ``c_j v_j`` to ``w`` in all, with ``c_j = sum_{t=j}^{j+L-1} step_t lambda^(t-j)``,
+a scalar that is final L steps after ``j``.  So each learner keeps
 
-- ``w``: the *committed* weights, holding every vector whose L steps are over;
-- for each of its last L vectors, the scalar ``c_j`` summed so far (O(L) scalars a step).
+- ``w``: the *committed* weights;
+- for each uncommitted vector, the scalar ``c_j`` summed so far (O(L) scalars a step).
 
-A vector is written into ``w`` once, when its L steps end (O(active)).  The true
-weights are ``w + sum_j c_j v_j`` over the pending vectors, and their value at a
-state ``s`` needs ``x(s_j) . x(s)`` for each pending ``j``.  Every tiling has one
-active feature in a block of its own, so that product is a sum over the tilings
-where the two states share their tile, and each class of tiling (bias, single,
-pair; ``core.tiles``) has one weight: ``x(s_j) . x(s) = sum_class weight^2 *
-matches``, with integer match counts.  When the state moves only the tilings whose
-tile changed alter the counts, so they are kept up to date in O(changed x L)
-integer operations — exact, with no drift.
+The true weights are ``w + sum_j c_j v_j`` over the uncommitted vectors, and their
+value at a state ``s`` needs ``x(s_j) . x(s)`` for each of them.  Every tiling has
+one active feature in a block of its own, so that product is a sum over the
+tilings where the two states share their tile; each class of tiling (bias,
+single, pair; ``core.tiles``) has one weight, so ``x(s_j) . x(s) = sum_class
+weight^2 * matches`` with integer match counts.  When the state moves, only the
+tilings whose tile changed alter the counts: they are kept in O(changed x ring)
+exact integer operations.
 
-The *history* (the last states' active features and their match counts with the
+Finished vectors are written into ``w`` in batches of ``COMMIT_EVERY``.  Successive
+states share most tiles, so a batch is written by telescoping: with ``P_j`` the
+running sum of the batch's coefficients, the batch adds ``P_last`` to each position's
+last tile, and for every change of tile at a position between vectors ``j`` and
+``j + 1`` (logged when the state moves) ``P_j`` to the old tile and ``-P_j`` to the
+new one -- one pass over the active positions per batch plus two writes per change.  Between commits ``w`` does not
+change, so the committed value at a new state is the old one plus the changed
+tilings' differences; after a commit it is summed afresh (no drift).
+
+The *history* (the recent states' active features and their match counts with the
 current state) is shared by every learner; learners with one decay rate form a
-*group* with a table ``w[feature, learner]``, so one pass over the active
-features serves them all.  A learner that adds nothing at a step (an unchosen
-type) pushes ``g = 0``: its trace still decays and its weights still step.
+*group* with a table ``w[feature, learner]``.  A learner that adds nothing at a
+step (an unchosen type) pushes ``g = 0``: its trace still decays and its weights
+still step.
 """
 
 import math
@@ -32,6 +40,8 @@ from typing import NamedTuple
 
 import numpy as np
 from numba import njit
+
+COMMIT_EVERY = 16
 
 
 def trace_length(lam: float, threshold: float) -> int:
@@ -43,25 +53,37 @@ def trace_length(lam: float, threshold: float) -> int:
 
 class History(NamedTuple):
     # int32[n_active, ring]: active features of the state of step j in column j % ring
-    # (position-major, so that one position's features over the last steps are contiguous)
+    # (position-major: one position's features over the recent steps are contiguous)
     ring_idx: np.ndarray
     count: np.ndarray  # int64[3, ring]: per class, tilings where that state shares the current tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
+    changed: np.ndarray  # int64[n_active]: the positions whose tile changed at the last move
+    # the log of tile changes, event e at e % cap: position, old feature, new feature
+    ev_pos: np.ndarray  # int32[cap]
+    ev_old: np.ndarray  # int32[cap]
+    ev_new: np.ndarray  # int32[cap]
+    ev_start: np.ndarray  # int64[ring]: the first event between the states of steps j and j+1
+    ev_count: np.ndarray  # int64[1]: events logged so far
 
 
 class Group(NamedTuple):
     w: np.ndarray  # float64[n_features, K]: committed weights
     cw: np.ndarray  # float64[K, 3]: the weight of each class, per learner
-    cw2: np.ndarray  # float64[K, 3]: the squared weight of each class, per learner
+    cw2: np.ndarray  # float64[K, 3]: its square
     ring_g: np.ndarray  # float64[ring, K]: the pushed vectors' coefficients g
     ring_c: np.ndarray  # float64[ring, K]: their sums c so far
     pw: np.ndarray  # float64[L]: lambda^m
+    done: np.ndarray  # int64[1]: the last committed step
 
 
 def make_history(n_active: int, sizes: np.ndarray, longest: int) -> History:
-    ring = longest + 1
+    ring = longest + COMMIT_EVERY + 1
+    cap = ring * n_active  # every position may change at every step (a reset)
     return History(np.zeros((n_active, ring), dtype=np.int32), np.zeros((3, ring), dtype=np.int64),
-                   sizes.astype(np.int64))
+                   sizes.astype(np.int64), np.zeros(n_active, dtype=np.int64),
+                   np.zeros(cap, dtype=np.int32), np.zeros(cap, dtype=np.int32),
+                   np.zeros(cap, dtype=np.int32), np.zeros(ring, dtype=np.int64),
+                   np.zeros(1, dtype=np.int64))
 
 
 def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: float,
@@ -73,12 +95,12 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
     w = np.empty((n_features, k))
     w[:, :] = initial[None, :]
     return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((ring, k)), np.zeros((ring, k)),
-                 lam ** np.arange(length, dtype=np.float64))
+                 lam ** np.arange(length, dtype=np.float64), np.full(1, -1, dtype=np.int64))
 
 
 @njit(cache=True)
 def committed_values(w, cw, sizes, idx, out):
-    """out[k] = w_k . x(s) over the committed weights only."""
+    """out[k] = w_k . x(s) over the committed weights."""
     for k in range(w.shape[1]):
         total = 0.0
         i = 0
@@ -100,80 +122,135 @@ def committed_values(w, cw, sizes, idx, out):
 
 
 @njit(cache=True)
+def moved_committed_values(w, cw, sizes, changed, m, idx_old, idx_new, values, out):
+    """out = committed values at the new state, from ``values`` at the old one (w unchanged)."""
+    n01 = sizes[0] + sizes[1]
+    for k in range(w.shape[1]):
+        total = values[k]
+        for q in range(m):
+            p = changed[q]
+            cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
+            total += cw[k, cls] * (w[idx_new[p], k] - w[idx_old[p], k])
+        out[k] = total
+
+
+@njit(cache=True)
 def add_pending(ring_g, ring_c, cw2, count, first, last, out):
-    """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the pending vectors' share of the value."""
+    """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the uncommitted vectors' share."""
     ring = ring_g.shape[0]
-    for j in range(max(first, 0), last + 1):
-        slot = j % ring
+    first = max(first, 0)
+    slot = first % ring  # stepped by hand below: an integer division per entry is slow
+    for _ in range(first, last + 1):
         for k in range(ring_g.shape[1]):
             g = ring_g[slot, k]
             if g != 0.0:
                 overlap = cw2[k, 0] * count[0, slot] + cw2[k, 1] * count[1, slot] + cw2[k, 2] * count[2, slot]
                 out[k] += ring_c[slot, k] * g * overlap
+        slot += 1
+        if slot == ring:
+            slot = 0
 
 
 @njit(cache=True)
-def move_to(ring_idx, count, sizes, t, idx_now, idx_new):
-    """Store the state of step t+1 and make every stored state's match counts refer to it."""
+def move_to(ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+            t, idx_now, idx_new):
+    """Store the state of step t+1, log its tile changes and make every stored state's
+    match counts refer to it.  Returns the number of changed positions (in ``changed``)."""
     ring = ring_idx.shape[1]
-    n0 = sizes[0]
-    n01 = sizes[0] + sizes[1]
+    cap = ev_pos.shape[0]
+    e = ev_count[0]
+    ev_start[t % ring] = e
+    m = 0
     for p in range(ring_idx.shape[0]):
+        if idx_now[p] != idx_new[p]:
+            changed[m] = p
+            m += 1
+            slot = e % cap
+            ev_pos[slot] = p
+            ev_old[slot] = idx_now[p]
+            ev_new[slot] = idx_new[p]
+            e += 1
+    ev_count[0] = e
+    n01 = sizes[0] + sizes[1]
+    for q in range(m):
+        p = changed[q]
         old = idx_now[p]
         new = idx_new[p]
-        if old != new:
-            cls = 0 if p < n0 else (1 if p < n01 else 2)
-            # over all columns at once: a stale column's counts are reset before use
-            for slot in range(ring):
-                e = ring_idx[p, slot]
-                count[cls, slot] += (1 if e == new else 0) - (1 if e == old else 0)
+        cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
+        # over all columns at once: a stale column's counts are reset before use
+        for slot in range(ring):
+            f = ring_idx[p, slot]
+            count[cls, slot] += (1 if f == new else 0) - (1 if f == old else 0)
     nxt = (t + 1) % ring
     for p in range(ring_idx.shape[0]):
         ring_idx[p, nxt] = idx_new[p]
     # the new state matches itself everywhere (it is the current state from now on)
     for cls in range(3):
         count[cls, nxt] = sizes[cls]
+    return m
 
 
 @njit(cache=True)
-def step_group(w, cw, cw2, ring_g, ring_c, pw, ring_idx, count, sizes, t, g, step, values_next, scratch):
-    """Push v_t = g_k x(s_t), apply w_k += step_k z_t, and commit the vector whose L steps end.
-
-    ``values_next`` (the committed values at the new state) gets the committed vector's share.
-    """
+def step_group(ring_g, ring_c, pw, t, g, step):
+    """Push v_t = g_k x(s_t) (its features are the history's column t) and apply
+    w_k += step_k z_t, by adding step_k lambda^(t-j) to the c of each vector j in the trace."""
     ring = ring_g.shape[0]
     length = pw.shape[0]
-    n_k = w.shape[1]
+    n_k = ring_g.shape[1]
     slot = t % ring
     for k in range(n_k):
         ring_g[slot, k] = g[k]
         ring_c[slot, k] = 0.0
-    for j in range(max(t - length + 1, 0), t + 1):
-        s = j % ring
+    first = max(t - length + 1, 0)
+    s = first % ring
+    for j in range(first, t + 1):
         lam = pw[t - j]
         for k in range(n_k):
             ring_c[s, k] += step[k] * lam
-    j = t - length + 1
-    if j < 0:
+        s += 1
+        if s == ring:
+            s = 0
+
+
+@njit(cache=True)
+def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, ev_new, ev_start, upto):
+    """Write the vectors done[0]+1 .. upto (their L steps over) into w, by telescoping."""
+    first = done[0] + 1
+    if upto < first:
         return
-    s = j % ring
-    # scratch[cls, k]: what the committed vector adds to each of its features, by class
-    live = False
-    for k in range(n_k):
-        coef = ring_c[s, k] * ring_g[s, k]
-        live = live or coef != 0.0
+    ring = ring_g.shape[0]
+    cap = ev_pos.shape[0]
+    n01 = sizes[0] + sizes[1]
+    last_slot = upto % ring
+    for k in range(w.shape[1]):
+        live = False
+        s = first % ring
+        for _ in range(first, upto + 1):
+            live = live or ring_g[s, k] != 0.0
+            s += 1
+            if s == ring:
+                s = 0
+        if not live:  # an unchosen type's learner: nothing to write
+            continue
+        running = 0.0
+        s = first % ring
+        for _ in range(first, upto):
+            running += ring_c[s, k] * ring_g[s, k]
+            s_next = s + 1 if s + 1 < ring else 0
+            if running != 0.0:
+                for e in range(ev_start[s], ev_start[s_next]):
+                    slot = e % cap
+                    p = ev_pos[slot]
+                    add = running * cw[k, 0 if p < sizes[0] else (1 if p < n01 else 2)]
+                    w[ev_old[slot], k] += add
+                    w[ev_new[slot], k] -= add
+            s = s_next
+        running += ring_c[last_slot, k] * ring_g[last_slot, k]
+        p = 0
         for cls in range(3):
-            scratch[cls, k] = coef * cw[k, cls]
-    if live:
-        i = 0
-        for cls in range(3):
-            end = i + sizes[cls]
-            while i < end:
-                f = ring_idx[i, s]
-                for k in range(n_k):
-                    w[f, k] += scratch[cls, k]
-                i += 1
-    for k in range(n_k):
-        if ring_g[s, k] != 0.0:
-            overlap = cw2[k, 0] * count[0, s] + cw2[k, 1] * count[1, s] + cw2[k, 2] * count[2, s]
-            values_next[k] += ring_c[s, k] * ring_g[s, k] * overlap
+            end = p + sizes[cls]
+            add = running * cw[k, cls]
+            while p < end:
+                w[ring_idx[p, last_slot], k] += add
+                p += 1
+    done[0] = upto
