@@ -202,8 +202,12 @@ def run_agent(
         tile_indices_into(nxt, low, high, width, tiles, offsets, idx_next, cell)
         m = move_to(ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
                     t, idx, idx_next)
-        moved_committed_values(c_w, c_cw, sizes, changed, m, idx, idx_next, c_comm, c_comm_next)
-        moved_committed_values(a_w, a_cw, sizes, changed, m, idx, idx_next, a_comm, a_comm_next)
+        if 2 * m > n_active:  # a reset: summing afresh is cheaper
+            committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)
+            committed_values(a_w, a_cw, sizes, idx_next, a_comm_next)
+        else:
+            moved_committed_values(c_w, c_cw, sizes, changed, m, idx, idx_next, c_comm, c_comm_next)
+            moved_committed_values(a_w, a_cw, sizes, changed, m, idx, idx_next, a_comm, a_comm_next)
         for k in range(n_c):
             v_next[k] = c_comm_next[k]
         add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_next)

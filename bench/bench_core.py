@@ -1,0 +1,119 @@
+"""Speed of core.run_trial beside the plain reference, compile and start-up times, and
+the estimated time of the thesis' sweeps (SPEC §7) on this machine.
+
+    .venv/bin/python bench/bench_core.py [--quick]
+
+Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
+"""
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import core  # noqa: E402
+from tests.reference.agents import reference_trial  # noqa: E402
+
+# The thesis' own C++ code on this kind of machine, microseconds per step (issue #2).
+THESIS_US = {("cartpole", "ac"): 23.0, ("cartpole", "catv"): 62.0, ("cartpole", "double_ac"): 1250.0,
+             ("mountaincar", "ac"): 5.9, ("mountaincar", "catv"): 16.9}
+GOALS = {("mountaincar", "catv"): 400_000, ("mountaincar", "ac"): 600_000, ("cartpole", "catv"): 150_000,
+         ("cartpole", "double_ac"): 100_000, ("cartpole", "ac"): 250_000}
+# SPEC §7: (id, env, algorithm, configurations); every sweep has 30 seeds.
+SWEEPS = [
+    ("cp-trace", "cartpole", "double_ac", 9), ("cp-high-step", "cartpole", "double_ac", 16),
+    ("cp-avg-reward", "cartpole", "double_ac", 9), ("cp-epsilon", "cartpole", "catv", 8),
+    ("cp-low-step (truncated + clipped)", "cartpole", "double_ac", 32), ("cp-single", "cartpole", "ac", 16),
+    ("mc-trace", "mountaincar", "catv", 9), ("mc-epsilon", "mountaincar", "catv", 8),
+    ("mc-avg-reward", "mountaincar", "catv", 9), ("mc-low-step (clipped + truncated)", "mountaincar", "catv", 32),
+    ("mc-single", "mountaincar", "ac", 16), ("mc-double-ac (low-step grid)", "mountaincar", "double_ac", 16),
+]
+STEPS = {"cartpole": 10_000, "mountaincar": 1_000_000}
+SEEDS = 30
+
+
+def thesis_params(env: str) -> dict:
+    """The thesis' trace decays: lambda_w 0.9375; lambda_theta 0.75 (cart pole) or 0 (mountain car)."""
+    return {"lambda_w": 0.9375, "lambda_theta": 0.75 if env == "cartpole" else 0.0}
+
+
+def fast_rate(env: str, algorithm: str, steps: int, repeats: int) -> float:
+    seconds = [core.run_trial(env, algorithm, thesis_params(env), steps, seed, 10).seconds
+               for seed in range(repeats)]
+    return steps / statistics.median(seconds)
+
+
+def reference_rate(env: str, algorithm: str, steps: int, repeats: int) -> float:
+    seconds = []
+    for seed in range(repeats):
+        start = time.perf_counter()
+        reference_trial(env, algorithm, thesis_params(env), steps, seed, 10)
+        seconds.append(time.perf_counter() - start)
+    return steps / statistics.median(seconds)
+
+
+def fresh_process_seconds(cache_dir: str) -> float:
+    """Wall time of a new process that imports core and runs a 1,000-step trial."""
+    code = "import core; core.run_trial('cartpole', 'double_ac', {}, 1000, 0)"
+    env = {**os.environ, "NUMBA_CACHE_DIR": cache_dir, "PYTHONPATH": str(ROOT)}
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True, env=env)
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer and shorter runs")
+    args = parser.parse_args()
+    repeats = 3 if args.quick else 5
+    fast_steps = {"cartpole": 20_000 if args.quick else 50_000,
+                  "mountaincar": 100_000 if args.quick else 500_000}
+    ref_steps = 200 if args.quick else 500
+
+    with tempfile.TemporaryDirectory() as cache:
+        cold = fresh_process_seconds(cache)
+        warm = statistics.median(fresh_process_seconds(cache) for _ in range(3))
+    core.run_trial("cartpole", "ac", {}, 10, 0, 1)  # load this process's cache
+
+    print(f"machine: {os.cpu_count()} CPUs, {os.uname().machine}, Python {sys.version.split()[0]}")
+    print(f"fresh process, empty cache (compile) + 1,000-step trial: {cold:6.2f} s")
+    print(f"fresh process, warm cache + 1,000-step trial:           {warm:6.2f} s   (goal <= 3 s)")
+    print()
+    header = f"{'env':12s} {'algorithm':10s} {'run_trial':>12s} {'reference':>11s} {'ratio':>8s}" \
+             f" {'us/step':>8s} {'thesis C++':>11s} {'goal':>9s}"
+    print(header + "\n" + "-" * len(header))
+    rates = {}
+    for env in ("cartpole", "mountaincar"):
+        for algorithm in ("ac", "catv", "double_ac"):
+            fast = fast_rate(env, algorithm, fast_steps[env], repeats)
+            ref = reference_rate(env, algorithm, ref_steps, 3)
+            rates[env, algorithm] = fast
+            thesis = THESIS_US.get((env, algorithm))
+            goal = GOALS.get((env, algorithm))
+            print(f"{env:12s} {algorithm:10s} {fast:12,.0f} {ref:11,.0f} {fast / ref:8.0f}"
+                  f" {1e6 / fast:8.2f} {f'{thesis:.1f} us' if thesis else '-':>11s}"
+                  f" {f'{goal:,}' if goal else '-':>9s}")
+    print("(steps per second, medians; the reference over short runs)")
+    print()
+    cpus = os.cpu_count() or 1
+    total = 0.0
+    print(f"{'sweep (SPEC §7)':36s} {'trials':>7s} {'steps':>14s} {'core-hours':>11s}")
+    for name, env, algorithm, configs in SWEEPS:
+        trials = configs * SEEDS
+        steps = trials * STEPS[env]
+        seconds = steps / rates[env, algorithm]
+        total += seconds
+        print(f"{name:36s} {trials:7d} {steps:14,d} {seconds / 3600:11.2f}")
+    print(f"all sweeps: {total / 3600:.2f} core-hours, {total / 3600 / cpus:.2f} h on {cpus} CPUs"
+          " (goal: under an hour)")
+
+
+if __name__ == "__main__":
+    main()
