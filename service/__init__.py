@@ -1,0 +1,1 @@
+"""mlsweep's service side: settings, the results database, (soon) the HTTP API."""

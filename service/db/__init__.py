@@ -1,0 +1,1 @@
+"""The results database: models, engine and sessions, the trial queue, result queries."""

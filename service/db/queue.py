@@ -1,0 +1,201 @@
+"""The trial queue: enqueue a sweep in bulk, claim trials atomically, record results
+idempotently, lease expiry, cancellation.
+
+Every function takes the session (its transaction is the caller's) as a keyword.
+Claims lock rows with ``FOR UPDATE SKIP LOCKED`` on PostgreSQL; on SQLite every
+transaction is ``BEGIN IMMEDIATE`` (``service.db.engine``), so one writer at a time.
+"""
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from datetime import datetime, timedelta
+from typing import Any
+
+import numpy as np
+from sqlalchemy import and_, exists, func, insert, select, update
+from sqlalchemy.dialects import postgresql, sqlite
+from sqlalchemy.orm import Session, aliased
+
+from core.trial import TrialResult
+from service.db.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
+from service.specs import ExpandedConfig, SweepSpec
+
+CHUNK = 5000
+
+
+@dataclass(frozen=True)
+class ClaimedTrial:
+    trial_id: int
+    config_id: int
+    seed: int
+    env: str
+    algorithm: str
+    params: dict[str, Any]
+    steps: int
+    curve_points: int
+
+
+def _insert(session: Session, model: type) -> Any:
+    dialect = session.get_bind().dialect.name
+    return (postgresql.insert(model) if dialect == "postgresql" else sqlite.insert(model))
+
+
+def enqueue_sweep(
+    *, session: Session, spec: SweepSpec, configs: Sequence[ExpandedConfig], seeds: Sequence[int]
+) -> Sweep:
+    """Store a sweep and queue its trials; trials that exist already (any earlier sweep's)
+    are reused, and failed or cancelled ones go back to pending."""
+    sweep = Sweep(name=spec.name, spec=spec.model_dump(mode="json"), status=SweepStatus.pending)
+    session.add(sweep)
+    session.flush()
+    config_rows = [{"hash": c.hash, "env": c.env, "algorithm": c.algorithm, "params": c.params,
+                    "steps": c.steps, "curve_points": c.curve_points} for c in configs]
+    for i in range(0, len(config_rows), CHUNK):
+        session.execute(_insert(session, Config).on_conflict_do_nothing(index_elements=["hash"]),
+                        config_rows[i : i + CHUNK])
+    ids: dict[str, int] = {}
+    hashes = [c.hash for c in configs]
+    for i in range(0, len(hashes), CHUNK):
+        chunk = hashes[i : i + CHUNK]
+        ids.update(session.execute(select(Config.hash, Config.id).where(Config.hash.in_(chunk))).tuples().all())
+    config_ids = [ids[h] for h in hashes]
+    session.execute(insert(SweepConfig), [{"sweep_id": sweep.id, "config_id": cid, "position": p}
+                                          for p, cid in enumerate(config_ids)])
+    trial_rows = [{"config_id": cid, "seed": s, "status": TrialStatus.pending, "attempts": 0}
+                  for cid in config_ids for s in seeds]
+    stmt = _insert(session, Trial).on_conflict_do_nothing(index_elements=["config_id", "seed"])
+    for i in range(0, len(trial_rows), CHUNK):
+        session.execute(stmt, trial_rows[i : i + CHUNK])
+    seed_filter = _seed_filter(seeds)
+    members = (select(sweep.id, Trial.id)
+               .join(SweepConfig, and_(SweepConfig.config_id == Trial.config_id, SweepConfig.sweep_id == sweep.id))
+               .where(seed_filter))
+    session.execute(insert(SweepTrial).from_select(["sweep_id", "trial_id"], members))
+    in_sweep = select(SweepTrial.trial_id).where(SweepTrial.sweep_id == sweep.id)
+    session.execute(update(Trial)
+                    .where(Trial.id.in_(in_sweep), Trial.status.in_([TrialStatus.failed, TrialStatus.cancelled]))
+                    .values(status=TrialStatus.pending, error=None, worker=None, lease_expires_at=None))
+    refresh_sweep_status(session=session, sweep_id=sweep.id)
+    return sweep
+
+
+def _seed_filter(seeds: Sequence[int]) -> Any:
+    if list(seeds) == list(range(len(seeds))):
+        return Trial.seed < len(seeds)
+    return Trial.seed.in_(list(seeds))
+
+
+def claim_pending_trials(
+    *, session: Session, worker: str, limit: int, lease_seconds: float, now: datetime | None = None
+) -> list[ClaimedTrial]:
+    """Mark up to ``limit`` pending trials running for ``worker``, oldest first, atomically."""
+    now = now or utcnow()
+    candidates = (select(Trial.id).where(Trial.status == TrialStatus.pending).order_by(Trial.id)
+                  .limit(limit).with_for_update(skip_locked=True))
+    claimed = session.execute(
+        update(Trial).where(Trial.id.in_(candidates.scalar_subquery()))
+        .values(status=TrialStatus.running, worker=worker, attempts=Trial.attempts + 1, started_at=now,
+                lease_expires_at=now + timedelta(seconds=lease_seconds), error=None)
+        .returning(Trial.id, Trial.config_id, Trial.seed)
+    ).all()
+    if not claimed:
+        return []
+    configs = {c.id: c for c in session.scalars(select(Config).where(Config.id.in_({r.config_id for r in claimed})))}
+    out = []
+    for r in sorted(claimed, key=lambda r: r.id):
+        c = configs[r.config_id]
+        out.append(ClaimedTrial(r.id, r.config_id, r.seed, c.env, c.algorithm, c.params, c.steps, c.curve_points))
+    return out
+
+
+def renew_lease(*, session: Session, trial_ids: Sequence[int], worker: str, lease_seconds: float) -> int:
+    """Extend the lease of trials this worker still holds; returns how many it holds."""
+    result = session.execute(
+        update(Trial).where(Trial.id.in_(list(trial_ids)), Trial.worker == worker,
+                            Trial.status == TrialStatus.running)
+        .values(lease_expires_at=utcnow() + timedelta(seconds=lease_seconds)))
+    return result.rowcount
+
+
+def requeue_expired(*, session: Session, now: datetime | None = None) -> int:
+    """Trials whose lease ran out (their dispatcher died) go back to pending."""
+    now = now or utcnow()
+    result = session.execute(
+        update(Trial).where(Trial.status == TrialStatus.running, Trial.lease_expires_at < now)
+        .values(status=TrialStatus.pending, worker=None, lease_expires_at=None))
+    return result.rowcount
+
+
+def record_result(
+    *, session: Session, trial_id: int, result: TrialResult, node_id: str | None = None
+) -> bool:
+    """Store a finished trial; a second report of a done trial changes nothing (returns False)."""
+    curve = np.asarray(result.curve, dtype="<f8").tobytes()
+    done = session.execute(
+        update(Trial).where(Trial.id == trial_id, Trial.status != TrialStatus.done)
+        .values(status=TrialStatus.done, total_return=result.total_return, events=result.events,
+                seconds=result.seconds, curve=curve, finished_at=utcnow(), lease_expires_at=None,
+                error=None, node_id=node_id))
+    return done.rowcount == 1
+
+
+def record_failure(*, session: Session, trial_id: int, error: str) -> bool:
+    """Mark a running trial failed with its error message (a done trial stays done)."""
+    failed = session.execute(
+        update(Trial).where(Trial.id == trial_id, Trial.status == TrialStatus.running)
+        .values(status=TrialStatus.failed, error=error[:10_000], finished_at=utcnow(), lease_expires_at=None))
+    return failed.rowcount == 1
+
+
+ACTIVE = (SweepStatus.pending, SweepStatus.running)
+
+
+def cancel_sweep(*, session: Session, sweep_id: int) -> int:
+    """Cancel a sweep: its pending trials that no other active sweep needs are never started.
+
+    Returns how many trials were cancelled; running trials finish and are kept.
+    """
+    other = aliased(SweepTrial)
+    needed_elsewhere = exists(
+        select(other.trial_id).join(Sweep, Sweep.id == other.sweep_id)
+        .where(other.trial_id == Trial.id, other.sweep_id != sweep_id, Sweep.status.in_(ACTIVE)))
+    in_sweep = select(SweepTrial.trial_id).where(SweepTrial.sweep_id == sweep_id)
+    cancelled = session.execute(
+        update(Trial).where(Trial.id.in_(in_sweep), Trial.status == TrialStatus.pending, ~needed_elsewhere)
+        .values(status=TrialStatus.cancelled))
+    session.execute(update(Sweep).where(Sweep.id == sweep_id)
+                    .values(status=SweepStatus.cancelled, finished_at=utcnow()))
+    return cancelled.rowcount
+
+
+def progress(*, session: Session, sweep_id: int) -> dict[str, int]:
+    """Trials of a sweep by status, and the total."""
+    counts = dict(session.execute(
+        select(Trial.status, func.count()).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+        .where(SweepTrial.sweep_id == sweep_id).group_by(Trial.status)).tuples().all())
+    out = {s.value: int(counts.get(s.value, 0)) for s in TrialStatus}
+    out["total"] = sum(out.values())
+    return out
+
+
+def refresh_sweep_status(*, session: Session, sweep_id: int) -> str:
+    """Derive a sweep's status from its trials (a cancelled sweep stays cancelled)."""
+    sweep = session.get(Sweep, sweep_id)
+    if sweep is None or sweep.status == SweepStatus.cancelled:
+        return sweep.status if sweep else ""
+    p = progress(session=session, sweep_id=sweep_id)
+    if p["pending"] == 0 and p["running"] == 0:
+        status = SweepStatus.failed if p["failed"] else SweepStatus.done
+    elif p["running"] or p["done"] or p["failed"]:
+        status = SweepStatus.running
+    else:
+        status = SweepStatus.pending
+    if status != sweep.status:
+        sweep.status = status
+        if status in (SweepStatus.done, SweepStatus.failed):
+            sweep.finished_at = utcnow()
+    return status
+
+
+def unfinished_sweep_ids(*, session: Session) -> list[int]:
+    return list(session.scalars(select(Sweep.id).where(Sweep.status.in_(ACTIVE)).order_by(Sweep.id)))

@@ -1,0 +1,93 @@
+"""Result queries for the endpoints: per-configuration summaries, significance tables
+(within a sweep and between two), best configurations, learning curves."""
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from core import stats
+from service.db.models import Config, SweepConfig, SweepTrial, Trial, TrialStatus
+
+
+@dataclass(frozen=True)
+class ConfigSamples:
+    config_id: int
+    params: dict[str, Any]
+    returns: np.ndarray
+    events: np.ndarray
+
+
+def sweep_samples(*, session: Session, sweep_id: int) -> list[ConfigSamples]:
+    """Every configuration of the sweep (grid order) with its done trials' returns and events."""
+    configs = session.execute(
+        select(Config.id, Config.params).join(SweepConfig, SweepConfig.config_id == Config.id)
+        .where(SweepConfig.sweep_id == sweep_id).order_by(SweepConfig.position)).all()
+    rows = session.execute(
+        select(Trial.config_id, Trial.total_return, Trial.events)
+        .join(SweepTrial, SweepTrial.trial_id == Trial.id)
+        .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done)
+        .order_by(Trial.config_id, Trial.seed)).all()
+    by_config: dict[int, tuple[list[float], list[int]]] = {cid: ([], []) for cid, _ in configs}
+    for cid, ret, ev in rows:
+        by_config[cid][0].append(ret)
+        by_config[cid][1].append(ev)
+    return [ConfigSamples(cid, params, np.array(by_config[cid][0], dtype=float),
+                          np.array(by_config[cid][1], dtype=float)) for cid, params in configs]
+
+
+def summaries(*, session: Session, sweep_id: int) -> list[dict[str, Any]]:
+    out = []
+    for s in sweep_samples(session=session, sweep_id=sweep_id):
+        r, e = stats.summarize(s.returns), stats.summarize(s.events)
+        out.append({"config_id": s.config_id, "params": s.params, "n": r.n, "mean": r.mean, "sd": r.sd,
+                    "se": r.se, "events_mean": e.mean, "events_se": e.se})
+    return out
+
+
+def _row(a: int, b: int, c: stats.Comparison) -> dict[str, Any]:
+    row = {"a": a, "b": b}
+    row.update({k: v for k, v in asdict(c).items() if k not in ("n_a", "n_b")})
+    row["n_a"], row["n_b"] = c.n_a, c.n_b
+    return row
+
+
+def significance(*, session: Session, sweep_id: int, alpha: float = 0.05) -> list[dict[str, Any]]:
+    """Every pair of the sweep's configurations, compared as thesis §4.2.2."""
+    data = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_id)}
+    return [_row(a, b, c) for a, b, c in stats.significance_table(data, alpha)]
+
+
+def compare_sweeps(*, session: Session, sweep_a: int, sweep_b: int, alpha: float = 0.05) -> dict[str, Any]:
+    """Every configuration of one sweep against every one of the other, and best against best."""
+    a = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_a)}
+    b = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_b)}
+    rows = [_row(ka, kb, stats.compare(a[ka], b[kb], alpha)) for ka in a for kb in b]
+    best = None
+    if any(len(v) for v in a.values()) and any(len(v) for v in b.values()):
+        ba, bb = stats.best(a), stats.best(b)
+        best = _row(int(ba), int(bb), stats.compare(a[ba], b[bb], alpha))  # type: ignore[call-overload]
+    return {"alpha": alpha, "rows": rows, "best": best}
+
+
+def curves(*, session: Session, sweep_id: int) -> list[dict[str, Any]]:
+    """Mean learning curve and its standard error per configuration (done trials)."""
+    configs = session.execute(
+        select(Config.id, Config.params).join(SweepConfig, SweepConfig.config_id == Config.id)
+        .where(SweepConfig.sweep_id == sweep_id).order_by(SweepConfig.position)).all()
+    rows = session.execute(
+        select(Trial.config_id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+        .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done)).all()
+    by_config: dict[int, list[np.ndarray]] = {cid: [] for cid, _ in configs}
+    for cid, blob in rows:
+        by_config[cid].append(np.frombuffer(blob, dtype="<f8"))
+    out = []
+    for cid, params in configs:
+        stack = np.array(by_config[cid])
+        n = len(stack)
+        mean = stack.mean(axis=0) if n else np.array([])
+        se = stack.std(axis=0, ddof=1) / np.sqrt(n) if n > 1 else np.zeros_like(mean)
+        out.append({"config_id": cid, "params": params, "n": n, "mean": mean.tolist(), "se": se.tolist()})
+    return out

@@ -1,0 +1,22 @@
+"""The one place configuration is read: environment variables with defaults."""
+
+from functools import lru_cache
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+class Settings(BaseSettings):
+    """Settings of a process; every field is read from ``MLSWEEP_<NAME>`` (e.g. ``MLSWEEP_DB``)."""
+
+    model_config = SettingsConfigDict(env_prefix="MLSWEEP_", extra="ignore")
+
+    db: str = Field("sqlite:///mlsweep.db", description="SQLAlchemy URL of the results database")
+    lease_seconds: float = Field(600.0, gt=0, description="a claimed trial returns to pending after this")
+    max_trials: int = Field(200_000, gt=0, description="the most trials one sweep may have")
+    db_pool_size: int = Field(5, gt=0, description="PostgreSQL connections kept per process")
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

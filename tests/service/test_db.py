@@ -1,0 +1,244 @@
+"""The results database on SQLite and on PostgreSQL: migrations, the queue, results."""
+
+import multiprocessing as mp
+import threading
+from datetime import timedelta
+
+import numpy as np
+import pytest
+from alembic.autogenerate import compare_metadata
+from alembic.migration import MigrationContext
+from scipy import stats as sp
+from sqlalchemy import func, inspect, select
+
+import core
+from service.db import queue, results
+from service.db.engine import make_engine, make_sessionmaker, session_scope
+from service.db.migrate import downgrade, upgrade
+from service.db.models import Base, Trial, TrialStatus, utcnow
+from service.specs import SweepSpec, expand
+
+pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
+
+
+def submit(sessions, **spec):
+    spec.setdefault("name", "test")
+    spec.setdefault("env", "mountaincar")
+    spec.setdefault("algorithm", "catv")
+    spec.setdefault("steps", 200)
+    spec.setdefault("curve_points", 4)
+    s = SweepSpec(**spec)
+    configs, seeds = expand(s, max_trials=1_000_000)
+    with session_scope(sessions) as session:
+        return queue.enqueue_sweep(session=session, spec=s, configs=configs, seeds=seeds).id
+
+
+def run_all(sessions, worker="w", batch=50):
+    """A tiny dispatcher: claim, run core.run_trial, record; returns the trials it ran."""
+    ran = []
+    while True:
+        with session_scope(sessions) as session:
+            claimed = queue.claim_pending_trials(session=session, worker=worker, limit=batch, lease_seconds=60)
+        if not claimed:
+            return ran
+        for c in claimed:
+            result = core.run_trial(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
+            with session_scope(sessions) as session:
+                queue.record_result(session=session, trial_id=c.trial_id, result=result)
+            ran.append((c.config_id, c.seed))
+
+
+def test_migrations_match_the_models_and_go_both_ways(db_url, engine):
+    with engine.connect() as conn:
+        diff = compare_metadata(MigrationContext.configure(conn), Base.metadata)
+    assert diff == []
+    downgrade(db_url)
+    assert set(inspect(make_engine(db_url)).get_table_names()) <= {"alembic_version"}
+    upgrade(db_url)
+    assert {"sweep", "config", "trial", "sweep_config", "sweep_trial"} <= set(
+        inspect(make_engine(db_url)).get_table_names())
+
+
+def test_sqlite_runs_in_wal_mode_with_foreign_keys(tmp_path):
+    url = f"sqlite:///{tmp_path / 'x.db'}"
+    upgrade(url)
+    with make_engine(url).connect() as conn:
+        assert conn.exec_driver_sql("PRAGMA journal_mode").scalar() == "wal"
+        assert conn.exec_driver_sql("PRAGMA foreign_keys").scalar() == 1
+        assert conn.exec_driver_sql("PRAGMA busy_timeout").scalar() > 0
+
+
+def test_enqueue_expands_the_grid(sessions):
+    sid = submit(sessions, grid={"epsilon": [0.0, 0.1], "alpha_r": [0.01, 0.05, 0.1]}, seeds=4)
+    with session_scope(sessions) as session:
+        p = queue.progress(session=session, sweep_id=sid)
+        assert p == {"pending": 24, "running": 0, "done": 0, "failed": 0, "cancelled": 0, "total": 24}
+        rows = results.summaries(session=session, sweep_id=sid)
+    assert [(r["params"]["epsilon"], r["params"]["alpha_r"]) for r in rows] == [
+        (0.0, 0.01), (0.0, 0.05), (0.0, 0.1), (0.1, 0.01), (0.1, 0.05), (0.1, 0.1)]
+    assert rows[0]["params"]["lambda_w"] == 0.9375  # resolved, defaults included
+    assert all(r["n"] == 0 and r["mean"] is None for r in rows)
+
+
+def _claim_loop(url, worker, out, batch=7):
+    sessions = make_sessionmaker(make_engine(url))
+    while True:
+        with session_scope(sessions) as session:
+            got = queue.claim_pending_trials(session=session, worker=worker, limit=batch, lease_seconds=60)
+        if not got:
+            break
+        out.extend(c.trial_id for c in got)
+
+
+def _claim_process(url, worker, conn):
+    ids = []
+    _claim_loop(url, worker, ids)
+    conn.send(ids)
+    conn.close()
+
+
+def test_two_dispatchers_claim_disjoint_sets_covering_everything(db_url, sessions, engine):
+    submit(sessions, grid={"alpha_r": [0.001 * (i + 1) for i in range(100)]}, seeds=20)  # 2,000 trials
+    if engine.dialect.name == "sqlite":  # threads on SQLite
+        got = [[], []]
+        threads = [threading.Thread(target=_claim_loop, args=(db_url, f"w{i}", got[i])) for i in range(2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    else:  # separate processes on PostgreSQL
+        ctx = mp.get_context("spawn")
+        pipes = [ctx.Pipe() for _ in range(2)]
+        procs = [ctx.Process(target=_claim_process, args=(db_url, f"w{i}", pipes[i][1])) for i in range(2)]
+        for p in procs:
+            p.start()
+        got = [pipes[i][0].recv() for i in range(2)]
+        for p in procs:
+            p.join()
+    a, b = set(got[0]), set(got[1])
+    assert len(got[0]) == len(a) and len(got[1]) == len(b)
+    assert not a & b
+    with session_scope(sessions) as session:
+        everything = set(session.scalars(select(Trial.id)))
+    assert a | b == everything and len(everything) == 2000
+    assert a and b  # both really took part
+
+
+def test_a_result_reported_twice_is_stored_once(sessions):
+    submit(sessions, seeds=2)
+    with session_scope(sessions) as session:
+        c = queue.claim_pending_trials(session=session, worker="w", limit=1, lease_seconds=60)[0]
+    first = core.run_trial(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
+    other = core.TrialResult(-1.0, 99, np.zeros(4), 200, 1.0)
+    with session_scope(sessions) as session:
+        assert queue.record_result(session=session, trial_id=c.trial_id, result=first)
+    with session_scope(sessions) as session:
+        assert not queue.record_result(session=session, trial_id=c.trial_id, result=other)
+        t = session.get(Trial, c.trial_id)
+        assert (t.status, t.total_return, t.events) == ("done", first.total_return, first.events)
+        assert np.array_equal(np.frombuffer(t.curve, "<f8"), first.curve)
+
+
+def test_expired_lease_is_rerun_once(sessions):
+    sid = submit(sessions, seeds=3)
+    with session_scope(sessions) as session:
+        lost = queue.claim_pending_trials(session=session, worker="dead", limit=2, lease_seconds=1)
+    with session_scope(sessions) as session:  # not yet expired: nothing returns
+        assert queue.requeue_expired(session=session) == 0
+    with session_scope(sessions) as session:
+        assert queue.requeue_expired(session=session, now=utcnow() + timedelta(seconds=5)) == 2
+    ran = run_all(sessions, worker="alive")
+    assert len(ran) == 3  # the two lost ones and the one never claimed
+    # the dead dispatcher wakes up and reports late: nothing changes
+    for c in lost:
+        late = core.TrialResult(123.0, 1, np.zeros(4), 200, 1.0)
+        with session_scope(sessions) as session:
+            assert not queue.record_result(session=session, trial_id=c.trial_id, result=late)
+    with session_scope(sessions) as session:
+        done = session.execute(select(Trial.config_id, Trial.seed, Trial.attempts, Trial.total_return)
+                               .where(Trial.status == TrialStatus.done)).all()
+        assert len(done) == 3 == len({(r.config_id, r.seed) for r in done})
+        assert sorted(r.attempts for r in done) == [1, 2, 2]
+        assert all(r.total_return != 123.0 for r in done)
+        assert queue.progress(session=session, sweep_id=sid)["done"] == 3
+
+
+def test_failure_is_recorded_and_the_rest_goes_on(sessions):
+    sid = submit(sessions, seeds=3)
+    with session_scope(sessions) as session:
+        c = queue.claim_pending_trials(session=session, worker="w", limit=1, lease_seconds=60)[0]
+        assert queue.record_failure(session=session, trial_id=c.trial_id, error="ZeroDivisionError: boom")
+    run_all(sessions)
+    with session_scope(sessions) as session:
+        assert session.get(Trial, c.trial_id).error == "ZeroDivisionError: boom"
+        assert queue.progress(session=session, sweep_id=sid)["failed"] == 1
+        assert queue.refresh_sweep_status(session=session, sweep_id=sid) == "failed"
+
+
+def test_top_up_reuses_finished_trials(sessions):
+    grid = {"alpha_r": [0.0005, 0.05]}
+    first = submit(sessions, env="cartpole", steps=300, grid=grid, seeds=10, name="ten")
+    assert len(run_all(sessions)) == 20
+    second = submit(sessions, env="cartpole", steps=300, grid=grid, seeds=30, name="thirty")
+    ran = run_all(sessions)
+    assert len(ran) == 40 and all(seed >= 10 for _, seed in ran)  # only the missing seeds
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=first)["done"] == 20
+        assert queue.progress(session=session, sweep_id=second)["done"] == 60
+        assert queue.refresh_sweep_status(session=session, sweep_id=second) == "done"
+        summary = results.summaries(session=session, sweep_id=second)
+        table = results.significance(session=session, sweep_id=second)
+        samples = {s.config_id: s for s in results.sweep_samples(session=session, sweep_id=second)}
+        n_trials = session.scalar(select(func.count()).select_from(Trial))
+    assert n_trials == 60  # nothing stored twice
+    for row in summary:
+        x = samples[row["config_id"]].returns
+        assert row["n"] == 30 and row["mean"] == pytest.approx(np.mean(x), rel=1e-12)
+        assert row["se"] == pytest.approx(sp.sem(x), rel=1e-12)
+    (row,) = table
+    a, b = samples[row["a"]].returns, samples[row["b"]].returns
+    assert row["p_value"] == sp.ttest_ind(a, b, equal_var=row["equal_var"]).pvalue
+    var_test = sp.bartlett if row["variance_test"] == "bartlett" else sp.levene
+    assert row["variance_p"] == var_test(a, b).pvalue
+    # every stored result is core.run_trial with the stored parameters
+    with session_scope(sessions) as session:
+        t = session.scalars(select(Trial).where(Trial.seed == 17)).first()
+        again = core.run_trial("cartpole", "catv", t.config.params, 300, 17, 4)
+        assert t.total_return == again.total_return and t.events == again.events
+
+
+def test_cancel_stops_pending_but_keeps_trials_another_sweep_needs(sessions):
+    grid = {"alpha_r": [0.0005, 0.05]}
+    keep = submit(sessions, grid=grid, seeds=2, name="keep")
+    gone = submit(sessions, grid={"alpha_r": [0.0005, 0.05, 0.5]}, seeds=4, name="gone")
+    with session_scope(sessions) as session:
+        cancelled = queue.cancel_sweep(session=session, sweep_id=gone)
+    assert cancelled == 12 - 4  # the 4 trials of "keep" stay pending
+    ran = run_all(sessions)
+    assert len(ran) == 4
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=gone)["cancelled"] == 8
+        assert queue.refresh_sweep_status(session=session, sweep_id=gone) == "cancelled"
+        assert queue.refresh_sweep_status(session=session, sweep_id=keep) == "done"
+    # a later sweep over cancelled work brings it back
+    again = submit(sessions, grid={"alpha_r": [0.5]}, seeds=4, name="again")
+    assert len(run_all(sessions)) == 4
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=again)["done"] == 4
+
+
+def test_compare_two_sweeps_and_best(sessions):
+    a = submit(sessions, env="cartpole", steps=300, grid={"alpha_r": [0.0005, 0.05]}, seeds=5, name="a")
+    b = submit(sessions, env="cartpole", steps=300, algorithm="ac", grid={"alpha_r": [0.0005, 0.05, 0.5]},
+               seeds=5, name="b")
+    run_all(sessions)
+    with session_scope(sessions) as session:
+        out = results.compare_sweeps(session=session, sweep_a=a, sweep_b=b)
+        sa = {s.config_id: s.returns for s in results.sweep_samples(session=session, sweep_id=a)}
+        sb = {s.config_id: s.returns for s in results.sweep_samples(session=session, sweep_id=b)}
+        curves = results.curves(session=session, sweep_id=a)
+    assert len(out["rows"]) == 6
+    best_a = max(sa, key=lambda k: np.mean(sa[k]))
+    best_b = max(sb, key=lambda k: np.mean(sb[k]))
+    assert (out["best"]["a"], out["best"]["b"]) == (best_a, best_b)
+    assert len(curves) == 2 and len(curves[0]["mean"]) == 4 and curves[0]["n"] == 5
