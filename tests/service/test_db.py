@@ -242,3 +242,19 @@ def test_compare_two_sweeps_and_best(sessions):
     best_b = max(sb, key=lambda k: np.mean(sb[k]))
     assert (out["best"]["a"], out["best"]["b"]) == (best_a, best_b)
     assert len(curves) == 2 and len(curves[0]["mean"]) == 4 and curves[0]["n"] == 5
+
+
+@pytest.mark.postgres
+def test_postgres_connections_survive_a_server_side_drop(pg_database):
+    # what a restarted server does to a pool: every connection it held is gone
+    engine = make_engine(pg_database)
+    with engine.connect() as conn:
+        assert conn.exec_driver_sql("SELECT 1").scalar() == 1
+    with make_engine(pg_database).connect() as admin:
+        admin.exec_driver_sql(
+            "SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
+            "WHERE datname = current_database() AND pid <> pg_backend_pid()")
+        admin.commit()
+    with engine.connect() as conn:  # pre-ping finds the dead connection and opens a new one
+        assert conn.exec_driver_sql("SELECT 1").scalar() == 1
+    engine.dispose()
