@@ -1,0 +1,188 @@
+"""The ``mlsweep`` command line: serve, worker, submit, status, results."""
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from service.client import ApiError, Client
+
+DEFAULT_URL = "http://127.0.0.1:8000"
+
+
+def _settings(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from service.settings import Settings
+
+    return Settings(**({"db": args.db} if args.db else {}))
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from service.api.app import create_app
+    from service.db.engine import make_engine, make_sessionmaker
+    from worker.dispatcher import Dispatcher, DispatcherThread, start_ray
+
+    settings = _settings(args)
+    threads: list[DispatcherThread] = []
+
+    def on_start(app) -> None:  # type: ignore[no-untyped-def]
+        if args.no_dispatcher:
+            return
+        start_ray(args.ray_address)
+        sessions = make_sessionmaker(make_engine(settings.db, settings.db_pool_size))
+        exclusive = settings.db.startswith("sqlite")
+        thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds, exclusive=exclusive))
+        thread.start()
+        threads.append(thread)
+
+    def on_stop(app) -> None:  # type: ignore[no-untyped-def]
+        for t in threads:
+            t.join(timeout=10)
+
+    app = create_app(settings, on_start=on_start, on_stop=on_stop)
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+    return 0
+
+
+def cmd_worker(args: argparse.Namespace) -> int:
+    import threading
+
+    from service.db.engine import make_engine, make_sessionmaker
+    from service.db.migrate import upgrade
+    from worker.dispatcher import Dispatcher, start_ray
+
+    settings = _settings(args)
+    if settings.db.startswith("sqlite"):
+        print("mlsweep worker: with SQLite only one process writes; the dispatcher runs inside "
+              "`mlsweep serve`. Use PostgreSQL (--db postgresql://...) for separate workers.", file=sys.stderr)
+        return 2
+    upgrade(settings.db)
+    start_ray(args.ray_address)
+    dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, settings.db_pool_size)),
+                            lease_seconds=settings.lease_seconds)
+    dispatcher.recover()
+    stop = threading.Event()
+    try:
+        dispatcher.run(stop)
+    except KeyboardInterrupt:
+        stop.set()
+    return 0
+
+
+def load_spec(path: str) -> dict[str, Any]:
+    text = sys.stdin.read() if path == "-" else Path(path).read_text()
+    spec = yaml.safe_load(text)  # YAML is a superset of JSON
+    if not isinstance(spec, dict):
+        raise SystemExit(f"mlsweep: {path}: a spec is a mapping (JSON object)")
+    return spec
+
+
+def _bar(p: dict[str, int], width: int = 30) -> str:
+    finished = p["done"] + p["failed"] + p["cancelled"]
+    filled = int(width * finished / max(1, p["total"]))
+    return (f"[{'#' * filled}{'.' * (width - filled)}] {finished}/{p['total']} "
+            f"(running {p['running']}, failed {p['failed']})")
+
+
+def cmd_submit(args: argparse.Namespace) -> int:
+    client = Client(args.url)
+    created = client.submit(load_spec(args.spec))
+    print(f"sweep {created['id']}: {created['n_configs']} configurations, {created['n_trials']} trials")
+    if not args.wait:
+        return 0
+    while True:
+        sweep = client.sweep(created["id"])
+        print("\r" + _bar(sweep["progress"]), end="", file=sys.stderr, flush=True)
+        if sweep["status"] in ("done", "failed", "cancelled"):
+            print(file=sys.stderr)
+            break
+        time.sleep(1.0)
+    print_results(client, created["id"], 0.05)
+    return 0 if sweep["status"] == "done" else 1
+
+
+def cmd_status(args: argparse.Namespace) -> int:
+    sweep = Client(args.url).sweep(args.id)
+    print(f"sweep {sweep['id']} {sweep['name']!r}: {sweep['status']}  {_bar(sweep['progress'])}")
+    return 0
+
+
+def _varying(configs: list[dict[str, Any]]) -> list[str]:
+    names = sorted({k for c in configs for k in c["params"]})
+    return [n for n in names if len({json.dumps(c["params"].get(n)) for c in configs}) > 1]
+
+
+def print_results(client: Client, sweep_id: int, alpha: float) -> None:
+    configs = client.results(sweep_id)
+    varying = _varying(configs)
+    head = ["config"] + varying + ["n", "mean", "se", "events"]
+    rows = [[str(c["config_id"])] + [str(c["params"][v]) for v in varying]
+            + [str(c["n"]), _num(c["mean"]), _num(c["se"]), _num(c["events_mean"])] for c in configs]
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(head)] if rows else [len(h) for h in head]
+    print("  ".join(h.rjust(w) for h, w in zip(head, widths, strict=True)))
+    for r in rows:
+        print("  ".join(x.rjust(w) for x, w in zip(r, widths, strict=True)))
+    sig = client.significance(sweep_id, alpha)
+    same = [(r["a"], r["b"]) for r in sig["rows"] if not r["significant"]]
+    print(f"of {len(sig['rows'])} pairwise comparisons (alpha {alpha}), {len(same)} are not significantly"
+          f" different" + (": " + ", ".join(f"{a}-{b}" for a, b in same) if same else ""))
+
+
+def _num(x: float | None) -> str:
+    return "-" if x is None else f"{x:.4g}"
+
+
+def cmd_results(args: argparse.Namespace) -> int:
+    print_results(Client(args.url), args.id, args.alpha)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="mlsweep", description="Sweeps of multilevel-action RL experiments.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    serve = sub.add_parser("serve", help="the HTTP service with its dispatcher")
+    serve.add_argument("--db", help="database URL (default MLSWEEP_DB or sqlite:///mlsweep.db)")
+    serve.add_argument("--host", default="127.0.0.1")
+    serve.add_argument("--port", type=int, default=8000)
+    serve.add_argument("--ray-address", help="a Ray cluster (default RAY_ADDRESS, else an embedded Ray)")
+    serve.add_argument("--no-dispatcher", action="store_true", help="serve the API only")
+    serve.set_defaults(fn=cmd_serve)
+
+    worker = sub.add_parser("worker", help="a dispatcher alone, for more machines (PostgreSQL)")
+    worker.add_argument("--db")
+    worker.add_argument("--ray-address")
+    worker.set_defaults(fn=cmd_worker)
+
+    submit = sub.add_parser("submit", help="submit a sweep spec (JSON or YAML; - for stdin)")
+    submit.add_argument("spec")
+    submit.add_argument("--url", default=DEFAULT_URL)
+    submit.add_argument("--wait", action="store_true", help="show progress, then the results")
+    submit.set_defaults(fn=cmd_submit)
+
+    status = sub.add_parser("status", help="a sweep's status and progress")
+    status.add_argument("id", type=int)
+    status.add_argument("--url", default=DEFAULT_URL)
+    status.set_defaults(fn=cmd_status)
+
+    res = sub.add_parser("results", help="a sweep's results table and significance summary")
+    res.add_argument("id", type=int)
+    res.add_argument("--url", default=DEFAULT_URL)
+    res.add_argument("--alpha", type=float, default=0.05)
+    res.set_defaults(fn=cmd_results)
+
+    args = parser.parse_args(argv)
+    try:
+        return int(args.fn(args))
+    except ApiError as e:
+        print(f"mlsweep: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,113 @@
+"""Pydantic models of every HTTP response (requests: ``service.specs.SweepSpec``)."""
+
+from typing import Any
+
+from pydantic import BaseModel
+
+
+class Created(BaseModel):
+    id: int
+    n_configs: int
+    n_trials: int
+
+
+class Progress(BaseModel):
+    total: int
+    pending: int
+    running: int
+    done: int
+    failed: int
+    cancelled: int
+
+
+class SweepOut(BaseModel):
+    id: int
+    name: str
+    status: str
+    spec: dict[str, Any]
+    progress: Progress
+
+
+class SweepList(BaseModel):
+    sweeps: list[SweepOut]
+
+
+class TrialOut(BaseModel):
+    trial_id: int
+    config_id: int
+    params: dict[str, Any]
+    seed: int
+    status: str
+    attempts: int
+    total_return: float | None
+    events: int | None
+    seconds: float | None
+    node_id: str | None
+    error: str | None
+
+
+class TrialList(BaseModel):
+    trials: list[TrialOut]
+
+
+class ConfigSummary(BaseModel):
+    config_id: int
+    params: dict[str, Any]
+    n: int
+    mean: float | None
+    sd: float | None
+    se: float | None
+    events_mean: float | None
+    events_se: float | None
+
+
+class Results(BaseModel):
+    configs: list[ConfigSummary]
+
+
+class SignificanceRow(BaseModel):
+    a: int
+    b: int
+    n_a: int
+    n_b: int
+    mean_a: float | None
+    mean_b: float | None
+    normal_a: bool
+    normal_b: bool
+    shapiro_p_a: float | None
+    shapiro_p_b: float | None
+    variance_test: str
+    variance_p: float
+    equal_var: bool
+    test: str
+    p_value: float
+    significant: bool
+
+
+class Significance(BaseModel):
+    alpha: float
+    rows: list[SignificanceRow]
+
+
+class Comparison(BaseModel):
+    alpha: float
+    sweeps: list[int]
+    rows: list[SignificanceRow]
+    best: SignificanceRow | None
+
+
+class Curve(BaseModel):
+    config_id: int
+    params: dict[str, Any]
+    n: int
+    mean: list[float]
+    se: list[float]
+
+
+class Curves(BaseModel):
+    curves: list[Curve]
+
+
+class Health(BaseModel):
+    status: str
+    database: str

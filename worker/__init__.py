@@ -1,0 +1,1 @@
+"""mlsweep's workers: the dispatcher that runs queued trials on Ray."""

@@ -1,0 +1,165 @@
+"""The dispatcher: claims pending trials, keeps a bounded number in flight on Ray, and
+records each result as it finishes.
+
+A trial's path: ``claim_pending_trials`` -> ``run_trial_task.remote`` -> ``ray.wait``
+-> ``record_result`` (or ``record_failure`` with the error message).  Leases of the
+trials in flight are renewed while they run; a dispatcher that dies stops renewing,
+and its trials go back to pending when their lease ends (``requeue_expired``).
+"""
+
+import logging
+import os
+import socket
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import ray
+from ray.exceptions import RayTaskError
+from sqlalchemy import select
+from sqlalchemy.orm import Session, sessionmaker
+
+from service.db import queue
+from service.db.engine import session_scope
+from service.db.models import SweepTrial, Trial, TrialStatus
+from worker.tasks import run_trial_task
+
+log = logging.getLogger("mlsweep.dispatcher")
+
+
+def default_worker_name() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def start_ray(address: str | None, num_cpus: int | None = None) -> None:
+    """Connect to the cluster at ``address`` (or RAY_ADDRESS), or start an embedded local Ray."""
+    if ray.is_initialized():
+        return
+    address = address or os.environ.get("RAY_ADDRESS") or None
+    kwargs: dict = {"include_dashboard": False, "log_to_driver": False, "configure_logging": False}
+    if address:
+        ray.init(address=address, **kwargs)
+    else:
+        ray.init(num_cpus=num_cpus, **kwargs)
+
+
+@dataclass
+class Dispatcher:
+    sessions: sessionmaker[Session]
+    name: str = field(default_factory=default_worker_name)
+    lease_seconds: float = 60.0
+    poll_seconds: float = 0.2
+    # the only dispatcher on this database (SQLite): trials left running by a killed
+    # predecessor go back to pending at once instead of at the end of their lease
+    exclusive: bool = False
+    in_flight_per_cpu: float = 2.0
+    on_result: Callable[[int], None] | None = None
+    _in_flight: dict = field(default_factory=dict)  # ObjectRef -> trial id
+
+    def capacity(self) -> int:
+        cpus = ray.cluster_resources().get("CPU", 1.0)
+        return max(1, int(round(self.in_flight_per_cpu * cpus)))
+
+    def recover(self) -> None:
+        """Once, before dispatching: take back what a stopped dispatcher left running."""
+        with session_scope(self.sessions) as session:
+            if self.exclusive:
+                n = session.execute(
+                    Trial.__table__.update().where(Trial.status == TrialStatus.running)
+                    .values(status=TrialStatus.pending, worker=None, lease_expires_at=None)).rowcount
+            else:
+                n = queue.requeue_expired(session=session)
+        if n:
+            log.info("requeued %d trials left running by a stopped dispatcher", n)
+
+    def run(self, stop: threading.Event) -> None:
+        """Dispatch until ``stop`` is set; trials still in flight then are left to their lease."""
+        last_renew = last_requeue = time.monotonic()
+        while not stop.is_set():
+            self._fill()
+            if not self._in_flight:
+                stop.wait(self.poll_seconds)
+            else:
+                self._collect(timeout=self.poll_seconds)
+            now = time.monotonic()
+            if now - last_renew > self.lease_seconds / 3:
+                self._renew()
+                last_renew = now
+            if now - last_requeue > min(5.0, self.lease_seconds / 2):
+                with session_scope(self.sessions) as session:
+                    queue.requeue_expired(session=session)
+                last_requeue = now
+
+    def _fill(self) -> None:
+        room = self.capacity() - len(self._in_flight)
+        if room <= 0:
+            return
+        with session_scope(self.sessions) as session:
+            claimed = queue.claim_pending_trials(session=session, worker=self.name, limit=room,
+                                                 lease_seconds=self.lease_seconds)
+        for c in claimed:
+            ref = run_trial_task.remote(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
+            self._in_flight[ref] = c.trial_id
+
+    def _collect(self, timeout: float) -> None:
+        refs = list(self._in_flight)
+        ready, _ = ray.wait(refs, num_returns=len(refs), timeout=timeout, fetch_local=True)
+        if not ready:
+            return
+        finished: list[tuple[int, dict | None, str | None]] = []
+        for ref in ready:
+            trial_id = self._in_flight.pop(ref)
+            try:
+                out = ray.get(ref)
+                finished.append((trial_id, out, None))
+            except RayTaskError as e:  # the trial itself raised: data, not a retry
+                finished.append((trial_id, None, f"{type(e.cause).__name__}: {e.cause}"))
+            except Exception as e:  # noqa: BLE001 - retries exhausted (worker died repeatedly)
+                finished.append((trial_id, None, f"{type(e).__name__}: {e}"))
+        with session_scope(self.sessions) as session:
+            for trial_id, out, error in finished:
+                if out is not None:
+                    queue.record_result(session=session, trial_id=trial_id, result=out["result"],
+                                        node_id=out["node_id"])
+                else:
+                    queue.record_failure(session=session, trial_id=trial_id, error=error or "unknown error")
+            sweep_ids = set(session.scalars(select(SweepTrial.sweep_id).where(
+                SweepTrial.trial_id.in_([t for t, _, _ in finished]))))
+            for sid in sweep_ids:
+                queue.refresh_sweep_status(session=session, sweep_id=sid)
+        if self.on_result:
+            for trial_id, _, _ in finished:
+                self.on_result(trial_id)
+
+    def _renew(self) -> None:
+        if not self._in_flight:
+            return
+        with session_scope(self.sessions) as session:
+            queue.renew_lease(session=session, trial_ids=list(self._in_flight.values()), worker=self.name,
+                              lease_seconds=self.lease_seconds)
+
+
+class DispatcherThread:
+    """A dispatcher in a thread of its own (inside ``mlsweep serve``)."""
+
+    def __init__(self, dispatcher: Dispatcher) -> None:
+        self.dispatcher = dispatcher
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._run, name="dispatcher", daemon=True)
+
+    def _run(self) -> None:
+        self.dispatcher.recover()
+        while not self.stop.is_set():
+            try:
+                self.dispatcher.run(self.stop)
+            except Exception:  # a database hiccup must not end the service's dispatching
+                log.exception("dispatcher failed; restarting in 2 s")
+                self.stop.wait(2.0)
+
+    def start(self) -> None:
+        self.thread.start()
+
+    def join(self, timeout: float | None = None) -> None:
+        self.stop.set()
+        self.thread.join(timeout)
