@@ -12,6 +12,7 @@ import os
 import socket
 import threading
 import time
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -56,6 +57,9 @@ class Dispatcher:
     in_flight_per_cpu: float = 2.0
     on_result: Callable[[int], None] | None = None
     _in_flight: dict = field(default_factory=dict)  # ObjectRef -> trial id
+    # claimed ahead (up to one capacity), so that a finished task is replaced at once,
+    # without waiting for the database
+    _claimed: deque = field(default_factory=deque)
 
     def capacity(self) -> int:
         cpus = ray.cluster_resources().get("CPU", 1.0)
@@ -77,11 +81,16 @@ class Dispatcher:
         """Dispatch until ``stop`` is set; trials still in flight then are left to their lease."""
         last_renew = last_requeue = time.monotonic()
         while not stop.is_set():
-            self._fill()
-            if not self._in_flight:
+            capacity = self.capacity()
+            self._submit(capacity)
+            finished = self._wait(timeout=self.poll_seconds) if self._in_flight else []
+            self._submit(capacity)
+            if finished:
+                self._record(finished)
+            if len(self._claimed) < capacity:
+                self._claim(capacity - len(self._claimed))
+            if not self._in_flight and not self._claimed:
                 stop.wait(self.poll_seconds)
-            else:
-                self._collect(timeout=self.poll_seconds)
             now = time.monotonic()
             if now - last_renew > self.lease_seconds / 3:
                 self._renew()
@@ -91,32 +100,36 @@ class Dispatcher:
                     queue.requeue_expired(session=session)
                 last_requeue = now
 
-    def _fill(self) -> None:
-        room = self.capacity() - len(self._in_flight)
-        if room <= 0:
-            return
+    def _claim(self, limit: int) -> None:
         with session_scope(self.sessions) as session:
-            claimed = queue.claim_pending_trials(session=session, worker=self.name, limit=room,
-                                                 lease_seconds=self.lease_seconds)
-        for c in claimed:
+            self._claimed.extend(queue.claim_pending_trials(
+                session=session, worker=self.name, limit=limit, lease_seconds=self.lease_seconds))
+
+    def _submit(self, capacity: int) -> None:
+        while self._claimed and len(self._in_flight) < capacity:
+            c = self._claimed.popleft()
             ref = run_trial_task.remote(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
             self._in_flight[ref] = c.trial_id
 
-    def _collect(self, timeout: float) -> None:
+    def _wait(self, timeout: float) -> list[tuple[int, dict | None, str | None]]:
         refs = list(self._in_flight)
-        ready, _ = ray.wait(refs, num_returns=len(refs), timeout=timeout, fetch_local=True)
-        if not ready:
-            return
+        # wait for the first to finish, then take every other one that is ready too
+        first, _ = ray.wait(refs, num_returns=1, timeout=timeout)
+        if not first:
+            return []
+        ready, _ = ray.wait(refs, num_returns=len(refs), timeout=0)
         finished: list[tuple[int, dict | None, str | None]] = []
         for ref in ready:
             trial_id = self._in_flight.pop(ref)
             try:
-                out = ray.get(ref)
-                finished.append((trial_id, out, None))
+                finished.append((trial_id, ray.get(ref), None))
             except RayTaskError as e:  # the trial itself raised: data, not a retry
                 finished.append((trial_id, None, f"{type(e.cause).__name__}: {e.cause}"))
             except Exception as e:  # noqa: BLE001 - retries exhausted (worker died repeatedly)
                 finished.append((trial_id, None, f"{type(e).__name__}: {e}"))
+        return finished
+
+    def _record(self, finished: list[tuple[int, dict | None, str | None]]) -> None:
         with session_scope(self.sessions) as session:
             for trial_id, out, error in finished:
                 if out is not None:
@@ -133,11 +146,11 @@ class Dispatcher:
                 self.on_result(trial_id)
 
     def _renew(self) -> None:
-        if not self._in_flight:
+        held = list(self._in_flight.values()) + [c.trial_id for c in self._claimed]
+        if not held:
             return
         with session_scope(self.sessions) as session:
-            queue.renew_lease(session=session, trial_ids=list(self._in_flight.values()), worker=self.name,
-                              lease_seconds=self.lease_seconds)
+            queue.renew_lease(session=session, trial_ids=held, worker=self.name, lease_seconds=self.lease_seconds)
 
 
 class DispatcherThread:
