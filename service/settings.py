@@ -12,7 +12,7 @@ class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="MLSWEEP_", extra="ignore")
 
     db: str = Field("sqlite:///mlsweep.db", description="SQLAlchemy URL of the results database")
-    lease_seconds: float = Field(600.0, gt=0, description="a claimed trial returns to pending after this")
+    lease_seconds: float = Field(60.0, gt=0, description="a claimed trial returns to pending after this")
     max_trials: int = Field(200_000, gt=0, description="the most trials one sweep may have")
     db_pool_size: int = Field(5, gt=0, description="PostgreSQL connections kept per process")
 
