@@ -1,0 +1,36 @@
+"""The thesis' sweeps (SPEC §7) ship as ready specs that expand to the thesis' grids."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from service.specs import SweepSpec, expand
+
+SPECS = Path(__file__).resolve().parents[2] / "specs" / "thesis"
+# id: (env, algorithm, configurations); all with 30 seeds
+EXPECTED = {
+    "cp-trace": ("cartpole", "double_ac", 9), "cp-high-step": ("cartpole", "double_ac", 16),
+    "cp-avg-reward": ("cartpole", "double_ac", 9), "cp-epsilon": ("cartpole", "catv", 8),
+    "cp-low-step-truncated": ("cartpole", "double_ac", 16), "cp-low-step-clipped": ("cartpole", "double_ac", 16),
+    "cp-single": ("cartpole", "ac", 16), "mc-trace": ("mountaincar", "catv", 9),
+    "mc-epsilon": ("mountaincar", "catv", 8), "mc-avg-reward": ("mountaincar", "catv", 9),
+    "mc-low-step-clipped": ("mountaincar", "catv", 16), "mc-low-step-truncated": ("mountaincar", "catv", 16),
+    "mc-single": ("mountaincar", "ac", 16), "mc-double-ac": ("mountaincar", "double_ac", 16),
+}
+
+
+def test_every_spec_file_is_expected():
+    assert {p.stem for p in SPECS.glob("*.json")} == set(EXPECTED)
+
+
+@pytest.mark.parametrize("sweep_id", sorted(EXPECTED))
+def test_spec_validates_and_expands_to_the_thesis_grid(sweep_id):
+    spec = SweepSpec(**json.loads((SPECS / f"{sweep_id}.json").read_text()))
+    env, algorithm, n_configs = EXPECTED[sweep_id]
+    configs, seeds = expand(spec, max_trials=10_000)
+    assert (spec.env, spec.algorithm, len(configs), len(seeds)) == (env, algorithm, n_configs, 30)
+    assert spec.steps == (10_000 if env == "cartpole" else 1_000_000)
+    fixed = {k: v for k, v in spec.params.items()}
+    for c in configs:  # the fixed parameters hold in every configuration
+        assert all(c.params[k] == v for k, v in fixed.items())
