@@ -1,5 +1,6 @@
 """A small Python client of the HTTP API (the command line uses it)."""
 
+import os
 from typing import Any
 
 import httpx
@@ -13,8 +14,11 @@ class ApiError(RuntimeError):
 
 
 class Client:
-    def __init__(self, url: str = "http://127.0.0.1:8000", timeout: float = 30.0) -> None:
-        self.http = httpx.Client(base_url=url.rstrip("/"), timeout=timeout)
+    def __init__(self, url: str = "http://127.0.0.1:8000", timeout: float = 30.0,
+                 token: str | None = None) -> None:
+        token = token or os.environ.get("MLSWEEP_API_TOKEN")
+        headers = {"Authorization": f"Bearer {token}"} if token else {}
+        self.http = httpx.Client(base_url=url.rstrip("/"), timeout=timeout, headers=headers)
 
     def _call(self, method: str, path: str, **kwargs: Any) -> Any:
         r = self.http.request(method, path, **kwargs)

@@ -15,6 +15,8 @@ class Settings(BaseSettings):
     lease_seconds: float = Field(60.0, gt=0, description="a claimed trial returns to pending after this")
     max_trials: int = Field(200_000, gt=0, description="the most trials one sweep may have")
     db_pool_size: int = Field(5, gt=0, description="PostgreSQL connections kept per process")
+    api_token: str | None = Field(None, description="if set, every write needs 'Authorization: Bearer <token>'")
+    token_for_reads: bool = Field(False, description="with api_token: reads need the token too")
 
 
 @lru_cache

@@ -3,11 +3,13 @@
 from collections.abc import Iterator
 from typing import Annotated
 
+import secrets
+
 from fastapi import Depends, Path, Request
 from sqlalchemy.orm import Session
 
 from service.db.models import Sweep
-from service.errors import NotFound
+from service.errors import NotFound, Unauthorized
 from service.settings import Settings
 
 
@@ -32,3 +34,27 @@ def valid_sweep(session: SessionDep, sweep_id: Annotated[int, Path(ge=1, le=2**6
 
 
 SweepDep = Annotated[Sweep, Depends(valid_sweep)]
+
+
+def _check_token(request: Request, settings: Settings) -> None:
+    if not settings.api_token:
+        return
+    given = request.headers.get("authorization", "")
+    scheme, _, token = given.partition(" ")
+    if scheme.lower() != "bearer" or not secrets.compare_digest(token.encode(), settings.api_token.encode()):
+        raise Unauthorized("this service needs an API token: send 'Authorization: Bearer <token>'")
+
+
+def require_write_token(request: Request, settings: SettingsDep) -> None:
+    """Writes need MLSWEEP_API_TOKEN when it is set."""
+    _check_token(request, settings)
+
+
+def require_read_token(request: Request, settings: SettingsDep) -> None:
+    """Reads need it too when MLSWEEP_TOKEN_FOR_READS is set."""
+    if settings.token_for_reads:
+        _check_token(request, settings)
+
+
+WriteAuth = Depends(require_write_token)
+ReadAuth = Depends(require_read_token)

@@ -102,3 +102,20 @@ def test_submit_shows_and_cancels(client):
     assert client.get("/sweeps/1").json()["progress"]["cancelled"] == 6
     assert client.get("/health").json()["status"] == "ok"
     assert client.get("/openapi.json").status_code == 200
+
+
+def test_api_token_guards_writes(db_url):
+    settings = Settings(db=db_url, api_token="s3cret")
+    with TestClient(create_app(settings)) as c:
+        for headers in ({}, {"Authorization": "Bearer wrong"}, {"Authorization": "s3cret"}):
+            r = c.post("/sweeps", json=GOOD, headers=headers)
+            assert r.status_code == 401 and "token" in r.json()["detail"]
+        assert c.get("/sweeps").json()["sweeps"] == []  # nothing stored; reads stay open
+        ok = {"Authorization": "Bearer s3cret"}
+        assert c.post("/sweeps", json=GOOD, headers=ok).status_code == 201
+        assert c.post("/sweeps/1/cancel").status_code == 401
+        assert c.post("/sweeps/1/cancel", headers=ok).status_code == 200
+    with TestClient(create_app(Settings(db=db_url, api_token="s3cret", token_for_reads=True))) as c:
+        assert c.get("/sweeps").status_code == 401
+        assert c.get("/sweeps", headers={"Authorization": "Bearer s3cret"}).status_code == 200
+        assert c.get("/health").status_code == 200  # liveness stays open

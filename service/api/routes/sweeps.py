@@ -8,7 +8,7 @@ from fastapi import APIRouter, Query
 from fastapi.responses import Response
 from sqlalchemy import select
 
-from service.api.deps import SessionDep, SettingsDep, SweepDep
+from service.api.deps import ReadAuth, SessionDep, SettingsDep, SweepDep, WriteAuth
 from service.db import queue, results
 from service.db.models import Config, Sweep, SweepTrial, Trial
 from service.errors import NotFound
@@ -26,7 +26,7 @@ from service.schemas import (
 )
 from service.specs import SweepSpec, expand
 
-router = APIRouter(tags=["sweeps"])
+router = APIRouter(tags=["sweeps"], dependencies=[ReadAuth])
 Alpha = Annotated[float, Query(gt=0, lt=1, description="significance level")]
 
 
@@ -36,7 +36,7 @@ def sweep_out(session, sweep: Sweep) -> SweepOut:  # type: ignore[no-untyped-def
                     progress=Progress(**queue.progress(session=session, sweep_id=sweep.id)))
 
 
-@router.post("/sweeps", status_code=201, response_model=Created)
+@router.post("/sweeps", status_code=201, response_model=Created, dependencies=[WriteAuth])
 def submit_sweep(spec: SweepSpec, session: SessionDep, settings: SettingsDep) -> Created:
     configs, seeds = expand(spec, max_trials=settings.max_trials)
     sweep = queue.enqueue_sweep(session=session, spec=spec, configs=configs, seeds=seeds)
@@ -54,7 +54,7 @@ def show_sweep(sweep: SweepDep, session: SessionDep) -> SweepOut:
     return sweep_out(session, sweep)
 
 
-@router.post("/sweeps/{sweep_id}/cancel", response_model=SweepOut)
+@router.post("/sweeps/{sweep_id}/cancel", response_model=SweepOut, dependencies=[WriteAuth])
 def cancel_sweep(sweep: SweepDep, session: SessionDep) -> SweepOut:
     queue.cancel_sweep(session=session, sweep_id=sweep.id)
     session.refresh(sweep)
