@@ -122,9 +122,9 @@ def free_port():
         return s.getsockname()[1]
 
 
-def start_service(db_url, port):
+def start_service(db_url, port, extra=()):
     env = {**os.environ, "MLSWEEP_DB": db_url, "MLSWEEP_LEASE_SECONDS": "20"}
-    proc = subprocess.Popen([sys.executable, "-m", "service.cli", "serve", "--port", str(port)], env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "service.cli", "serve", "--port", str(port), *extra], env=env,
                             start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     url = f"http://127.0.0.1:{port}"
     for _ in range(120):
