@@ -66,6 +66,8 @@ def cmd_worker(args: argparse.Namespace) -> int:
     dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, settings.db_pool_size)),
                             lease_seconds=settings.lease_seconds)
     dispatcher.recover()
+    print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
+          file=sys.stderr, flush=True)
     stop = threading.Event()
     try:
         dispatcher.run(stop)

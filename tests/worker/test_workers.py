@@ -1,8 +1,10 @@
 """Separate `mlsweep worker` processes sharing one PostgreSQL database with an API process."""
 
 import os
+import select
 import subprocess
 import sys
+import time
 
 import httpx
 import pytest
@@ -16,6 +18,19 @@ from tests.worker.test_end_to_end import free_port, kill_group, start_service, w
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
 
 
+def wait_for_line(proc, text, timeout=120):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([proc.stderr], [], [], 1.0)
+        if ready:
+            line = proc.stderr.readline()
+            if text in line:
+                return
+            if not line and proc.poll() is not None:
+                break
+    raise AssertionError(f"the worker did not say {text!r}")
+
+
 def test_two_workers_and_an_api_run_a_sweep_claiming_nothing_twice(pg_database):
     engine = make_engine(pg_database)
     with engine.begin() as conn:
@@ -23,8 +38,10 @@ def test_two_workers_and_an_api_run_a_sweep_claiming_nothing_twice(pg_database):
     env = {**os.environ, "MLSWEEP_DB": pg_database, "MLSWEEP_LEASE_SECONDS": "30"}
     api, url = start_service(pg_database, free_port(), extra=["--no-dispatcher"])
     workers = [subprocess.Popen([sys.executable, "-m", "service.cli", "worker"], env=env, start_new_session=True,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) for _ in range(2)]
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True) for _ in range(2)]
     try:
+        for w in workers:  # both are connected and dispatching before the sweep arrives
+            wait_for_line(w, "dispatching")
         spec = {"name": "shared", "env": "cartpole", "algorithm": "catv", "steps": 3000, "seeds": 12,
                 "grid": {"epsilon": [0.0, 0.1]}, "curve_points": 10}
         sid = httpx.post(url + "/sweeps", json=spec).json()["id"]
