@@ -76,6 +76,32 @@ def cmd_worker(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_migrate(args: argparse.Namespace) -> int:
+    from sqlalchemy import text
+    from sqlalchemy.exc import OperationalError
+
+    from service.db.engine import make_engine
+    from service.db.migrate import upgrade
+
+    settings = _settings(args)
+    engine = make_engine(settings.db)
+    deadline = time.monotonic() + args.wait
+    while True:  # a database container may still be starting
+        try:
+            with engine.connect() as conn:
+                conn.execute(text("SELECT 1"))
+            break
+        except OperationalError as e:
+            if time.monotonic() > deadline:
+                print(f"mlsweep migrate: the database did not answer within {args.wait:g} s: {e}", file=sys.stderr)
+                return 1
+            time.sleep(1.0)
+    engine.dispose()
+    upgrade(settings.db)
+    print("mlsweep migrate: the database is at the newest schema", file=sys.stderr)
+    return 0
+
+
 def load_spec(path: str) -> dict[str, Any]:
     text = sys.stdin.read() if path == "-" else Path(path).read_text()
     spec = yaml.safe_load(text)  # YAML is a superset of JSON
@@ -160,6 +186,11 @@ def main(argv: list[str] | None = None) -> int:
     worker.add_argument("--db")
     worker.add_argument("--ray-address")
     worker.set_defaults(fn=cmd_worker)
+
+    migrate = sub.add_parser("migrate", help="wait for the database, then upgrade it to the newest schema")
+    migrate.add_argument("--db")
+    migrate.add_argument("--wait", type=float, default=0.0, help="seconds to wait for the database to answer")
+    migrate.set_defaults(fn=cmd_migrate)
 
     submit = sub.add_parser("submit", help="submit a sweep spec (JSON or YAML; - for stdin)")
     submit.add_argument("spec")

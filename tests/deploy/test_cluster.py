@@ -1,0 +1,107 @@
+"""A real multi-node Ray cluster on this machine (`ray start --head` plus a second
+`ray start --address=...` node), the service started by deploy/start.sh with
+--ray-address and PostgreSQL: trials run on both nodes, and when the second node
+stops mid-sweep its trials are run again on the head, none lost, none twice."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+from sqlalchemy import text
+
+from service.db.engine import make_engine
+from tests.conftest import TABLES
+from tests.worker.test_end_to_end import free_port
+
+pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
+ROOT = Path(__file__).resolve().parents[2]
+BIN = Path(sys.executable).parent
+
+
+def ray_node(*args):
+    """A Ray node in a process group of its own (``--block`` keeps ``ray start`` in the foreground)."""
+    return subprocess.Popen([str(BIN / "ray"), "start", "--block", "--num-cpus=1", "--disable-usage-stats", *args],
+                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def stop(proc):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.wait()
+
+
+def alive_nodes(address):
+    code = ("import ray; ray.init(address='%s', log_to_driver=False);"
+            "print(sum(1 for n in ray.nodes() if n['Alive']))" % address)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    return int(out.stdout.strip().splitlines()[-1]) if out.returncode == 0 else 0
+
+
+def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_path):
+    engine = make_engine(pg_database)
+    with engine.begin() as conn:
+        conn.execute(text(f"TRUNCATE {TABLES} RESTART IDENTITY CASCADE"))
+    engine.dispose()
+    port = free_port()
+    address = f"127.0.0.1:{port}"
+    head = ray_node("--head", f"--port={port}", "--include-dashboard=false")
+    second = None
+    service = None
+    try:
+        time.sleep(3)
+        second = ray_node(f"--address={address}")
+        deadline = time.monotonic() + 90
+        while alive_nodes(address) < 2:
+            assert time.monotonic() < deadline, "the second node did not join"
+            time.sleep(1)
+        api_port = free_port()
+        env = {**os.environ, "MLSWEEP_DB": pg_database, "RAY_ADDRESS": address, "MLSWEEP_LEASE_SECONDS": "30",
+               "MLSWEEP": str(BIN / "mlsweep")}
+        service = subprocess.Popen([str(ROOT / "deploy" / "start.sh"), "serve", "--port", str(api_port)],
+                                   env=env, start_new_session=True, stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.DEVNULL)
+        url = f"http://127.0.0.1:{api_port}"
+        for _ in range(120):
+            try:
+                if httpx.get(url + "/health", timeout=1).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                time.sleep(0.5)
+        spec = {"name": "cluster", "env": "mountaincar", "algorithm": "catv", "steps": 150_000, "seeds": 8,
+                "grid": {"epsilon": [0.0, 0.1]}, "curve_points": 10}
+        sid = httpx.post(url + "/sweeps", json=spec).json()["id"]
+
+        def trials():
+            return httpx.get(f"{url}/sweeps/{sid}/trials", timeout=10).json()["trials"]
+
+        # run until both nodes have finished trials, then stop the second one
+        while len({t["node_id"] for t in trials() if t["status"] == "done"}) < 2:
+            time.sleep(0.2)
+        stop(second)
+        second = None
+        time.sleep(2)  # results the second node sent before it died are recorded by now
+        before = trials()
+        assert any(t["status"] != "done" for t in before), "the sweep ended before the node was stopped"
+        deadline = time.monotonic() + 300
+        while httpx.get(f"{url}/sweeps/{sid}").json()["status"] != "done":
+            assert time.monotonic() < deadline, "the sweep did not finish after losing a node"
+            time.sleep(0.5)
+        after = trials()
+    finally:
+        for p in (service, second, head):
+            if p is not None:
+                stop(p)
+    done_before = {t["trial_id"] for t in before if t["status"] == "done"}
+    assert len(after) == 16 and all(t["status"] == "done" for t in after)
+    assert len({(t["config_id"], t["seed"]) for t in after}) == 16  # none lost, none twice
+    nodes = {t["node_id"] for t in after}
+    assert len(nodes) == 2  # trials ran on both nodes
+    late = [t for t in after if t["trial_id"] not in done_before]
+    assert late and len({t["node_id"] for t in late}) == 1  # after the loss: all on the head
