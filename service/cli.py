@@ -170,7 +170,7 @@ def cmd_results(args: argparse.Namespace) -> int:
     return 0
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="mlsweep", description="Sweeps of multilevel-action RL experiments.")
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -208,8 +208,11 @@ def main(argv: list[str] | None = None) -> int:
     res.add_argument("--url", default=DEFAULT_URL)
     res.add_argument("--alpha", type=float, default=0.05)
     res.set_defaults(fn=cmd_results)
+    return parser
 
-    args = parser.parse_args(argv)
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         return int(args.fn(args))
     except ApiError as e:
