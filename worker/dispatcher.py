@@ -41,8 +41,8 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> None:
     kwargs: dict = {"include_dashboard": False, "log_to_driver": False, "configure_logging": False}
     if address:
         ray.init(address=address, **kwargs)
-    else:
-        ray.init(num_cpus=num_cpus, **kwargs)
+    else:  # a new local instance, even where `ray start` left a cluster behind on this machine
+        ray.init(address="local", num_cpus=num_cpus, **kwargs)
 
 
 @dataclass
