@@ -17,6 +17,7 @@ from sqlalchemy import text
 from service.db.engine import make_engine
 from tests.conftest import TABLES
 from tests.worker.test_end_to_end import free_port
+from tests.worker.test_workers import wait_for_line
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
 ROOT = Path(__file__).resolve().parents[2]
@@ -52,8 +53,7 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
     port = free_port()
     address = f"127.0.0.1:{port}"
     head = ray_node("--head", f"--port={port}", "--include-dashboard=false")
-    second = None
-    service = None
+    second = service = worker = None
     try:
         time.sleep(3)
         second = ray_node(f"--address={address}")
@@ -62,11 +62,16 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
             assert time.monotonic() < deadline, "the second node did not join"
             time.sleep(1)
         api_port = free_port()
-        env = {**os.environ, "MLSWEEP_DB": pg_database, "RAY_ADDRESS": address, "MLSWEEP_LEASE_SECONDS": "30",
+        env = {**os.environ, "MLSWEEP_DB": pg_database, "MLSWEEP_LEASE_SECONDS": "30",
                "MLSWEEP": str(BIN / "mlsweep")}
-        service = subprocess.Popen([str(ROOT / "deploy" / "start.sh"), "serve", "--port", str(api_port)],
+        start = str(ROOT / "deploy" / "start.sh")
+        service = subprocess.Popen([start, "serve", "--port", str(api_port), "--ray-address", address],
                                    env=env, start_new_session=True, stdout=subprocess.DEVNULL,
                                    stderr=subprocess.DEVNULL)
+        # and a second dispatcher on the same database and cluster, found through RAY_ADDRESS
+        worker = subprocess.Popen([start, "worker"], env={**env, "RAY_ADDRESS": address}, text=True,
+                                  start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        wait_for_line(worker, "dispatching")
         url = f"http://127.0.0.1:{api_port}"
         for _ in range(120):
             try:
@@ -95,7 +100,7 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
             time.sleep(0.5)
         after = trials()
     finally:
-        for p in (service, second, head):
+        for p in (service, worker, second, head):
             if p is not None:
                 stop(p)
     done_before = {t["trial_id"] for t in before if t["status"] == "done"}
@@ -105,3 +110,9 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
     assert len(nodes) == 2  # trials ran on both nodes
     late = [t for t in after if t["trial_id"] not in done_before]
     assert late and len({t["node_id"] for t in late}) == 1  # after the loss: all on the head
+    engine = make_engine(pg_database)
+    with engine.connect() as conn:  # both dispatchers took part, and each trial was done once
+        dispatchers = conn.execute(text("SELECT count(DISTINCT worker) FROM trial")).scalar()
+        done = conn.execute(text("SELECT count(*) FROM trial WHERE status = 'done'")).scalar()
+    engine.dispose()
+    assert dispatchers == 2 and done == 16
