@@ -2,6 +2,7 @@
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -100,6 +101,86 @@ def cmd_migrate(args: argparse.Namespace) -> int:
     upgrade(settings.db)
     print("mlsweep migrate: the database is at the newest schema", file=sys.stderr)
     return 0
+
+
+THESIS_SPECS = Path(__file__).resolve().parents[1] / "specs" / "thesis"
+
+
+def scaled(spec: dict[str, Any], seeds: int | None, steps_scale: float) -> dict[str, Any]:
+    """A thesis spec with fewer seeds or shorter trials, for a quick look."""
+    out = dict(spec)
+    if seeds is not None:
+        out["seeds"] = seeds
+    if steps_scale != 1.0:
+        out["steps"] = max(10, round(spec["steps"] * steps_scale))
+        out["name"] = f"{spec['name']} [steps x {steps_scale:g}]"
+    out["curve_points"] = min(spec.get("curve_points", 100), out["steps"])
+    return out
+
+
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    import contextlib
+
+    from service.report import fetch, write_report
+
+    known = sorted(p.stem for p in THESIS_SPECS.glob("*.json"))
+    ids = args.ids or known
+    unknown = [i for i in ids if i not in known]
+    if unknown:
+        print(f"mlsweep reproduce: unknown sweep {', '.join(unknown)}; known: {', '.join(known)}", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    start = time.monotonic()
+    with contextlib.ExitStack() as stack:
+        if args.url:
+            client = Client(args.url)
+        else:  # an embedded service on SQLite in the output folder
+            client = Client(http=stack.enter_context(_embedded_service(f"sqlite:///{out / 'mlsweep.db'}")))
+        submitted = {}
+        for i in ids:
+            spec = scaled(json.loads((THESIS_SPECS / f"{i}.json").read_text()), args.seeds, args.steps_scale)
+            submitted[i] = client.submit(spec)["id"]
+            print(f"{i}: sweep {submitted[i]}", file=sys.stderr)
+        while True:
+            sweeps = [client.sweep(s) for s in submitted.values()]
+            total = {k: sum(s["progress"][k] for s in sweeps) for k in ("total", "pending", "running", "done",
+                                                                          "failed", "cancelled")}
+            print("\r" + _bar(total), end="", file=sys.stderr, flush=True)
+            if all(s["status"] in ("done", "failed", "cancelled") for s in sweeps):
+                print(file=sys.stderr)
+                break
+            time.sleep(1.0)
+        data = {i: fetch(client, i, sid) for i, sid in submitted.items()}
+    wall = time.monotonic() - start
+    header = (f"Sweeps: {', '.join(ids)}; seeds {args.seeds or 'as specified'}, steps x {args.steps_scale:g}; "
+              f"wall time {wall / 60:.1f} min on {os.cpu_count()} CPUs.")
+    path = write_report(data, out, header)
+    print(f"report: {path} ({wall / 60:.1f} min)")
+    return 0
+
+
+def _embedded_service(db: str):  # type: ignore[no-untyped-def]
+    from fastapi.testclient import TestClient
+
+    from service.api.app import create_app
+    from service.db.engine import make_engine, make_sessionmaker
+    from service.settings import Settings
+    from worker.dispatcher import Dispatcher, DispatcherThread, start_ray
+
+    threads: list[DispatcherThread] = []
+
+    def on_start(app) -> None:  # type: ignore[no-untyped-def]
+        start_ray(None)
+        t = DispatcherThread(Dispatcher(make_sessionmaker(make_engine(db)), exclusive=True))
+        t.start()
+        threads.append(t)
+
+    def on_stop(app) -> None:  # type: ignore[no-untyped-def]
+        for t in threads:
+            t.join(10)
+
+    return TestClient(create_app(Settings(db=db), on_start=on_start, on_stop=on_stop))
 
 
 def load_spec(path: str) -> dict[str, Any]:
@@ -208,6 +289,14 @@ def build_parser() -> argparse.ArgumentParser:
     res.add_argument("--url", default=DEFAULT_URL)
     res.add_argument("--alpha", type=float, default=0.05)
     res.set_defaults(fn=cmd_results)
+
+    rep = sub.add_parser("reproduce", help="run the thesis' sweeps and write a report")
+    rep.add_argument("ids", nargs="*", help="sweep ids of specs/thesis (default: all)")
+    rep.add_argument("--seeds", type=int, help="seeds per configuration (default: the spec's 30)")
+    rep.add_argument("--steps-scale", type=float, default=1.0, help="scale every trial's steps")
+    rep.add_argument("--url", help="a running service (default: an embedded one)")
+    rep.add_argument("--out", required=True, help="the report's folder")
+    rep.set_defaults(fn=cmd_reproduce)
     return parser
 
 

@@ -15,10 +15,11 @@ class ApiError(RuntimeError):
 
 class Client:
     def __init__(self, url: str = "http://127.0.0.1:8000", timeout: float = 30.0,
-                 token: str | None = None) -> None:
+                 token: str | None = None, http: httpx.Client | None = None) -> None:
         token = token or os.environ.get("MLSWEEP_API_TOKEN")
         headers = {"Authorization": f"Bearer {token}"} if token else {}
-        self.http = httpx.Client(base_url=url.rstrip("/"), timeout=timeout, headers=headers)
+        # ``http``: an already open client, e.g. an in-process app's TestClient
+        self.http = http or httpx.Client(base_url=url.rstrip("/"), timeout=timeout, headers=headers)
 
     def _call(self, method: str, path: str, **kwargs: Any) -> Any:
         r = self.http.request(method, path, **kwargs)

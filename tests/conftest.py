@@ -4,10 +4,12 @@ import os
 
 import psycopg
 import pytest
+import ray
 from sqlalchemy import text
 
 from service.db.engine import make_engine, make_sessionmaker
 from service.db.migrate import upgrade
+from worker.dispatcher import start_ray
 
 PG_SERVER = os.environ.get("MLSWEEP_TEST_PG", "postgresql://postgres@127.0.0.1:5432")
 PG_DB = "mlsweep_test"
@@ -60,3 +62,11 @@ def engine(db_url):
 @pytest.fixture
 def sessions(engine):
     return make_sessionmaker(engine)
+
+
+@pytest.fixture(scope="session")
+def local_ray():
+    """A real local Ray for this test session (two CPUs, as the machine has)."""
+    start_ray(None, num_cpus=2)
+    yield
+    ray.shutdown()

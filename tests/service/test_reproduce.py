@@ -1,0 +1,61 @@
+"""`mlsweep reproduce` on a tiny run writes the report with its tables and real PNG figures;
+/compare agrees with SciPy."""
+
+import re
+
+import numpy as np
+import pytest
+from matplotlib import image
+from scipy import stats as sp
+
+from service.cli import main
+from service.report import hedges_g, holm
+
+pytestmark = pytest.mark.ray
+
+
+def test_tiny_reproduction_writes_the_report(tmp_path, local_ray):
+    out = tmp_path / "report"
+    ids = ["cp-trace", "cp-low-step-clipped", "cp-single", "mc-trace"]
+    assert main(["reproduce", *ids, "--seeds", "3", "--steps-scale", "0.01", "--out", str(out)]) == 0
+    text = (out / "README.md").read_text()
+    for key in ids:
+        assert f"## {key}:" in text and f"![{key}]({key}-sensitivity.png)" in text
+        picture = image.imread(out / f"{key}-sensitivity.png")
+        assert picture.ndim == 3 and picture.shape[0] > 100 and picture.std() > 0  # a real picture
+    assert "| lambda_w \\ lambda_theta | 0.9375 | 0.75 | 0 |" in text  # rows x columns, as the appendix
+    assert "Goals reached" in text  # mountain car also as goals
+    assert re.search(r"Of 36 pairwise comparisons, \d+ are not significantly different", text)
+    assert "multilevel (truncated, clipped) vs single-level" not in text  # needs the truncated sweep too
+    assert "### Learning curves: cp-multilevel-vs-single" in text
+    assert image.imread(out / "cp-multilevel-vs-single-curves.png").std() > 0
+
+
+def test_effect_size_and_holm_are_the_textbook_ones():
+    a, b = [1.0, 2.0, 3.0, 4.0], [2.0, 4.0, 6.0, 8.0]
+    pooled = np.sqrt((3 * np.var(a, ddof=1) + 3 * np.var(b, ddof=1)) / 6)
+    assert hedges_g(a, b) == pytest.approx((np.mean(a) - np.mean(b)) / pooled * (1 - 3 / (4 * 8 - 9)))
+    assert holm([0.01, 0.04, 0.03]) == pytest.approx([0.03, 0.06, 0.06])
+    assert hedges_g([1.0], [2.0, 3.0]) is None
+
+
+def test_compare_endpoint_agrees_with_scipy(local_ray, tmp_path):
+    from tests.worker.test_end_to_end import serve_in_process, wait_done
+
+    url = f"sqlite:///{tmp_path / 'c.db'}"
+    base = {"env": "cartpole", "steps": 500, "seeds": 6, "curve_points": 5}
+    with serve_in_process(url, exclusive=True) as client:
+        a = client.post("/sweeps", json={**base, "name": "a", "algorithm": "catv",
+                                         "grid": {"epsilon": [0.0, 0.1]}}).json()["id"]
+        b = client.post("/sweeps", json={**base, "name": "b", "algorithm": "ac"}).json()["id"]
+        wait_done(client.get, a)
+        wait_done(client.get, b)
+        out = client.get(f"/compare?sweeps={a},{b}").json()
+        trials = client.get(f"/sweeps/{a}/trials").json()["trials"] + client.get(f"/sweeps/{b}/trials").json()["trials"]
+    returns = {}
+    for t in trials:
+        returns.setdefault(t["config_id"], []).append(t["total_return"])
+    assert len(out["rows"]) == 2
+    for row in out["rows"] + [out["best"]]:
+        x, y = returns[row["a"]], returns[row["b"]]
+        assert row["p_value"] == pytest.approx(sp.ttest_ind(x, y, equal_var=row["equal_var"]).pvalue, rel=1e-12)
