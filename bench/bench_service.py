@@ -17,10 +17,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastapi.testclient import TestClient  # noqa: E402
 
-from service.api.app import create_app  # noqa: E402
-from service.db.engine import make_engine, make_sessionmaker  # noqa: E402
-from service.settings import Settings  # noqa: E402
-from worker.dispatcher import Dispatcher, DispatcherThread, start_ray  # noqa: E402
+from service.cli import embedded_service  # noqa: E402
+from worker.dispatcher import start_ray  # noqa: E402
 
 TINY = {"name": "tiny", "env": "cartpole", "algorithm": "ac", "steps": 100, "seeds": 100,
         "grid": {"alpha_r": [0.01 * (i + 1) for i in range(10)]}, "curve_points": 10}
@@ -48,19 +46,7 @@ def main() -> None:
 
     cpus = ray.cluster_resources()["CPU"]
     with tempfile.TemporaryDirectory() as tmp:
-        url = f"sqlite:///{tmp}/bench.db"
-        threads = []
-
-        def on_start(app):  # type: ignore[no-untyped-def]
-            t = DispatcherThread(Dispatcher(make_sessionmaker(make_engine(url)), exclusive=True))
-            t.start()
-            threads.append(t)
-
-        def on_stop(app):  # type: ignore[no-untyped-def]
-            for t in threads:
-                t.join(10)
-
-        with TestClient(create_app(Settings(db=url), on_start=on_start, on_stop=on_stop)) as client:
+        with embedded_service(f"sqlite:///{tmp}/bench.db") as client:
             run(client, {**TINY, "seeds": 4, "name": "warm-up"})  # compile in every Ray worker
             wall, trials = run(client, TINY)
             print(f"machine: {os.cpu_count()} CPUs; Ray sees {cpus:.0f}")

@@ -123,7 +123,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
     from service.report import fetch, write_report
 
-    known = sorted(p.stem for p in THESIS_SPECS.glob("*.json"))
+    spec_dir = Path(args.specs)
+    known = sorted(p.stem for p in spec_dir.glob("*.json"))
     ids = args.ids or known
     unknown = [i for i in ids if i not in known]
     if unknown:
@@ -136,10 +137,10 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         if args.url:
             client = Client(args.url)
         else:  # an embedded service on SQLite in the output folder
-            client = Client(http=stack.enter_context(_embedded_service(f"sqlite:///{out / 'mlsweep.db'}")))
+            client = Client(http=stack.enter_context(embedded_service(f"sqlite:///{out / 'mlsweep.db'}")))
         submitted = {}
         for i in ids:
-            spec = scaled(json.loads((THESIS_SPECS / f"{i}.json").read_text()), args.seeds, args.steps_scale)
+            spec = scaled(json.loads((spec_dir / f"{i}.json").read_text()), args.seeds, args.steps_scale)
             submitted[i] = client.submit(spec)["id"]
             print(f"{i}: sweep {submitted[i]}", file=sys.stderr)
         while True:
@@ -160,7 +161,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-def _embedded_service(db: str):  # type: ignore[no-untyped-def]
+def embedded_service(db: str, lease_seconds: float = 60.0, exclusive: bool = True):  # type: ignore[no-untyped-def]
+    """The app and its dispatcher in this process, as an HTTP client (use it as a context)."""
     from fastapi.testclient import TestClient
 
     from service.api.app import create_app
@@ -172,7 +174,8 @@ def _embedded_service(db: str):  # type: ignore[no-untyped-def]
 
     def on_start(app) -> None:  # type: ignore[no-untyped-def]
         start_ray(None)
-        t = DispatcherThread(Dispatcher(make_sessionmaker(make_engine(db)), exclusive=True))
+        t = DispatcherThread(Dispatcher(make_sessionmaker(make_engine(db)), lease_seconds=lease_seconds,
+                                        exclusive=exclusive))
         t.start()
         threads.append(t)
 
@@ -296,6 +299,7 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--steps-scale", type=float, default=1.0, help="scale every trial's steps")
     rep.add_argument("--url", help="a running service (default: an embedded one)")
     rep.add_argument("--out", required=True, help="the report's folder")
+    rep.add_argument("--specs", default=str(THESIS_SPECS), help="the folder of specs (default: specs/thesis)")
     rep.set_defaults(fn=cmd_reproduce)
     return parser
 

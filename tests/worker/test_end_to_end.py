@@ -10,32 +10,16 @@ import time
 import httpx
 import numpy as np
 import pytest
-from fastapi.testclient import TestClient
 from scipy import stats as sp
 
 import core
-from service.api.app import create_app
-from service.db.engine import make_engine, make_sessionmaker
-from service.settings import Settings
-from worker.dispatcher import Dispatcher, DispatcherThread
+from service.cli import embedded_service
 
 pytestmark = pytest.mark.ray
 
 
 def serve_in_process(db_url, exclusive):
-    threads = []
-
-    def on_start(app):
-        sessions = make_sessionmaker(make_engine(db_url))
-        t = DispatcherThread(Dispatcher(sessions, lease_seconds=30, exclusive=exclusive))
-        t.start()
-        threads.append(t)
-
-    def on_stop(app):
-        for t in threads:
-            t.join(10)
-
-    return TestClient(create_app(Settings(db=db_url), on_start=on_start, on_stop=on_stop))
+    return embedded_service(db_url, lease_seconds=30, exclusive=exclusive)
 
 
 def wait_done(get, sweep_id, timeout=240):
