@@ -74,8 +74,12 @@ def _fmt(mean: float | None, se: float | None) -> str:
     return f"{mean:.1f} ± {se:.1f}" if se is not None else f"{mean:.1f}"
 
 
+def _value(v: Any) -> str:
+    return f"{v:g}" if isinstance(v, float | int) and not isinstance(v, bool) else str(v)
+
+
 def _label(params: dict[str, Any], names: Sequence[str]) -> str:
-    return ", ".join(f"{n}={params[n]:g}" if isinstance(params[n], float) else f"{n}={params[n]}" for n in names)
+    return ", ".join(f"{n}={_value(params[n])}" for n in names)
 
 
 def config_table(data: SweepData, field: str = "mean") -> str:
@@ -85,17 +89,17 @@ def config_table(data: SweepData, field: str = "mean") -> str:
     by_params = {tuple(c["params"][n] for n, _ in axes): c for c in data.configs}
     if len(axes) == 2:
         (rn, rows), (cn, cols) = axes
-        lines = [f"| {rn} \\ {cn} | " + " | ".join(f"{c:g}" for c in cols) + " |",
+        lines = [f"| {rn} \\ {cn} | " + " | ".join(_value(c) for c in cols) + " |",
                  "|---" * (len(cols) + 1) + "|"]
         for r in rows:
-            cells = [_fmt(by_params[(float(r), float(c))][field], by_params[(float(r), float(c))][se_field])
-                     for c in cols]
-            lines.append(f"| {r:g} | " + " | ".join(cells) + " |")
+            # 0 and 0.0 are one key: the spec's values find the resolved ones
+            cells = [_fmt(by_params[(r, c)][field], by_params[(r, c)][se_field]) for c in cols]
+            lines.append(f"| {_value(r)} | " + " | ".join(cells) + " |")
         return "\n".join(lines)
     names = [n for n, _ in axes]
     lines = ["| " + " | ".join(names) + " | n | mean ± se |", "|---" * (len(names) + 2) + "|"]
     for c in data.configs:
-        lines.append("| " + " | ".join(f"{c['params'][n]:g}" for n in names) + f" | {c['n']} | "
+        lines.append("| " + " | ".join(_value(c["params"][n]) for n in names) + f" | {c['n']} | "
                      + _fmt(c[field], c[se_field]) + " |")
     return "\n".join(lines)
 
@@ -157,7 +161,7 @@ def sensitivity_figure(data: SweepData, out: Path) -> Path:
         es = [c[se_field] or 0.0 for c in cs]
         label = _label(dict(zip([n for n, _ in axes[:-1]], key, strict=True)), [n for n, _ in axes[:-1]]) or None
         ax.errorbar(xs, ys, yerr=es, marker="o", capsize=3, label=label)
-        ax.set_xticks(xs, [f"{c['params'][xname]:g}" for c in cs])
+        ax.set_xticks(xs, [_value(c["params"][xname]) for c in cs])
     ax.set_xlabel(xname)
     ax.set_ylabel("goals reached" if goals else "total return")
     ax.set_title(data.key)
@@ -212,7 +216,7 @@ def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str]
         for i in range(len(parts)):
             for j in range(i + 1, len(parts)):
                 c = stats.compare(samples[i][s], samples[j][s], alpha)
-                rows.append((", ".join(f"{k}={v:g}" for k, v in zip(keys, s, strict=True)), parts[i].key,
+                rows.append((", ".join(f"{k}={_value(v)}" for k, v in zip(keys, s, strict=True)), parts[i].key,
                              parts[j].key, c, hedges_g(samples[i][s], samples[j][s])))
     bests = [stats.best({k: v for k, v in smp.items() if v}) for smp in samples]
     for i in range(len(parts)):
