@@ -241,8 +241,11 @@ COMPARISONS = [
      ["cp-low-step-truncated", "cp-low-step-clipped", "cp-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car: multilevel (clipped, truncated) vs single-level (thesis fig. 4.17)",
      ["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], ["alpha_w", "alpha_theta"]),
+    ("Cart pole: multilevel with a stable type-level critic (alpha_w_hat 1e-4) vs single-level",
+     ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
 ]
 CURVES = [("cp-multilevel-vs-single", "cp-low-step-clipped", "cp-single"),
+          ("cp-stable-multilevel-vs-single", "cp-low-step-stable-type-critic", "cp-single"),
           ("mc-multilevel-vs-single", "mc-low-step-clipped", "mc-single")]
 
 
