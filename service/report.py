@@ -167,8 +167,11 @@ def sensitivity_figure(data: SweepData, out: Path) -> Path:
     ax.set_title(data.key)
     if len(groups) > 1:
         ax.legend(fontsize=7)
+    return _save(fig, out / f"{data.key}-sensitivity.png")
+
+
+def _save(fig: Any, path: Path) -> Path:
     fig.tight_layout()
-    path = out / f"{data.key}-sensitivity.png"
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
@@ -188,11 +191,7 @@ def curves_figure(name: str, series: list[tuple[str, dict[str, Any]]], steps: in
     ax.set_ylabel("average reward so far")
     ax.set_title(name)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    path = out / f"{name}-curves.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _save(fig, out / f"{name}-curves.png")
 
 
 def returns_by_config(data: SweepData) -> dict[int, list[float]]:

@@ -196,6 +196,3 @@ def refresh_sweep_status(*, session: Session, sweep_id: int) -> str:
             sweep.finished_at = utcnow()
     return status
 
-
-def unfinished_sweep_ids(*, session: Session) -> list[int]:
-    return list(session.scalars(select(Sweep.id).where(Sweep.status.in_(ACTIVE)).order_by(Sweep.id)))
