@@ -21,23 +21,19 @@ def _settings(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     return Settings(**({"db": args.db} if args.db else {}))
 
 
-def cmd_serve(args: argparse.Namespace) -> int:
-    import uvicorn
-
-    from service.api.app import create_app
+def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-untyped-def]
+    """(on_start, on_stop) that run a dispatcher thread beside the app; with SQLite it is the
+    database's only writer, so it takes back at once what a killed predecessor left running."""
     from service.db.engine import make_engine, make_sessionmaker
     from worker.dispatcher import Dispatcher, DispatcherThread, start_ray
 
-    settings = _settings(args)
     threads: list[DispatcherThread] = []
 
     def on_start(app) -> None:  # type: ignore[no-untyped-def]
-        if args.no_dispatcher:
-            return
-        start_ray(args.ray_address)
+        start_ray(ray_address)
         sessions = make_sessionmaker(make_engine(settings.db, settings.db_pool_size))
-        exclusive = settings.db.startswith("sqlite")
-        thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds, exclusive=exclusive))
+        thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds,
+                                             exclusive=settings.db.startswith("sqlite")))
         thread.start()
         threads.append(thread)
 
@@ -45,6 +41,16 @@ def cmd_serve(args: argparse.Namespace) -> int:
         for t in threads:
             t.join(timeout=10)
 
+    return on_start, on_stop
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from service.api.app import create_app
+
+    settings = _settings(args)
+    on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_hooks(settings, args.ray_address)
     app = create_app(settings, on_start=on_start, on_stop=on_stop)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0
@@ -161,29 +167,16 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-def embedded_service(db: str, lease_seconds: float = 60.0, exclusive: bool = True):  # type: ignore[no-untyped-def]
+def embedded_service(db: str, lease_seconds: float = 60.0):  # type: ignore[no-untyped-def]
     """The app and its dispatcher in this process, as an HTTP client (use it as a context)."""
     from fastapi.testclient import TestClient
 
     from service.api.app import create_app
-    from service.db.engine import make_engine, make_sessionmaker
     from service.settings import Settings
-    from worker.dispatcher import Dispatcher, DispatcherThread, start_ray
 
-    threads: list[DispatcherThread] = []
-
-    def on_start(app) -> None:  # type: ignore[no-untyped-def]
-        start_ray(None)
-        t = DispatcherThread(Dispatcher(make_sessionmaker(make_engine(db)), lease_seconds=lease_seconds,
-                                        exclusive=exclusive))
-        t.start()
-        threads.append(t)
-
-    def on_stop(app) -> None:  # type: ignore[no-untyped-def]
-        for t in threads:
-            t.join(10)
-
-    return TestClient(create_app(Settings(db=db), on_start=on_start, on_stop=on_stop))
+    settings = Settings(db=db, lease_seconds=lease_seconds)
+    on_start, on_stop = dispatcher_hooks(settings, None)
+    return TestClient(create_app(settings, on_start=on_start, on_stop=on_stop))
 
 
 def load_spec(path: str) -> dict[str, Any]:

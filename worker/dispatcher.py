@@ -23,7 +23,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from service.db import queue
 from service.db.engine import session_scope
-from service.db.models import SweepTrial, Trial, TrialStatus
+from service.db.models import SweepTrial
 from worker.tasks import run_trial_task
 
 log = logging.getLogger("mlsweep.dispatcher")
@@ -68,12 +68,7 @@ class Dispatcher:
     def recover(self) -> None:
         """Once, before dispatching: take back what a stopped dispatcher left running."""
         with session_scope(self.sessions) as session:
-            if self.exclusive:
-                n = session.execute(
-                    Trial.__table__.update().where(Trial.status == TrialStatus.running)
-                    .values(status=TrialStatus.pending, worker=None, lease_expires_at=None)).rowcount
-            else:
-                n = queue.requeue_expired(session=session)
+            n = queue.requeue_expired(session=session, every_lease=self.exclusive)
         if n:
             log.info("requeued %d trials left running by a stopped dispatcher", n)
 

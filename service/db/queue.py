@@ -117,12 +117,13 @@ def renew_lease(*, session: Session, trial_ids: Sequence[int], worker: str, leas
     return result.rowcount
 
 
-def requeue_expired(*, session: Session, now: datetime | None = None) -> int:
-    """Trials whose lease ran out (their dispatcher died) go back to pending."""
-    now = now or utcnow()
-    result = session.execute(
-        update(Trial).where(Trial.status == TrialStatus.running, Trial.lease_expires_at < now)
-        .values(status=TrialStatus.pending, worker=None, lease_expires_at=None))
+def requeue_expired(*, session: Session, now: datetime | None = None, every_lease: bool = False) -> int:
+    """Trials whose lease ran out (their dispatcher died) go back to pending; with
+    ``every_lease`` all running trials do (the database's only dispatcher is starting)."""
+    running = Trial.status == TrialStatus.running
+    condition = running if every_lease else and_(running, Trial.lease_expires_at < (now or utcnow()))
+    result = session.execute(update(Trial).where(condition)
+                             .values(status=TrialStatus.pending, worker=None, lease_expires_at=None))
     return result.rowcount
 
 
@@ -178,12 +179,13 @@ def progress(*, session: Session, sweep_id: int) -> dict[str, int]:
     return out
 
 
-def refresh_sweep_status(*, session: Session, sweep_id: int) -> str:
-    """Derive a sweep's status from its trials (a cancelled sweep stays cancelled)."""
+def refresh_sweep_status(*, session: Session, sweep_id: int, counts: dict[str, int] | None = None) -> str:
+    """Derive a sweep's status from its trials (a cancelled sweep stays cancelled);
+    ``counts``: its ``progress``, when the caller has it already."""
     sweep = session.get(Sweep, sweep_id)
     if sweep is None or sweep.status == SweepStatus.cancelled:
         return sweep.status if sweep else ""
-    p = progress(session=session, sweep_id=sweep_id)
+    p = counts or progress(session=session, sweep_id=sweep_id)
     if p["pending"] == 0 and p["running"] == 0:
         status = SweepStatus.failed if p["failed"] else SweepStatus.done
     elif p["running"] or p["done"] or p["failed"]:

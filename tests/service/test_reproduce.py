@@ -44,7 +44,7 @@ def test_compare_endpoint_agrees_with_scipy(local_ray, tmp_path):
 
     url = f"sqlite:///{tmp_path / 'c.db'}"
     base = {"env": "cartpole", "steps": 500, "seeds": 6, "curve_points": 5}
-    with serve_in_process(url, exclusive=True) as client:
+    with serve_in_process(url) as client:
         a = client.post("/sweeps", json={**base, "name": "a", "algorithm": "catv",
                                          "grid": {"epsilon": [0.0, 0.1]}}).json()["id"]
         b = client.post("/sweeps", json={**base, "name": "b", "algorithm": "ac"}).json()["id"]

@@ -18,8 +18,8 @@ from service.cli import embedded_service
 pytestmark = pytest.mark.ray
 
 
-def serve_in_process(db_url, exclusive):
-    return embedded_service(db_url, lease_seconds=30, exclusive=exclusive)
+def serve_in_process(db_url):
+    return embedded_service(db_url, lease_seconds=30)
 
 
 def wait_done(get, sweep_id, timeout=240):
@@ -37,7 +37,7 @@ SPEC = {"name": "e2e", "env": "cartpole", "algorithm": "double_ac", "steps": 150
 
 
 def test_sweep_over_http_equals_scipy_and_local_trials(local_ray, db_url, engine):
-    with serve_in_process(db_url, exclusive=engine.dialect.name == "sqlite") as client:
+    with serve_in_process(db_url) as client:
         created = client.post("/sweeps", json=SPEC).json()
         assert created["n_trials"] == 16
         # the API answers promptly while the sweep runs (the loop is never blocked)
@@ -91,7 +91,7 @@ def test_a_trial_that_raises_is_failed_and_the_rest_goes_on(local_ray, tmp_path,
         raise ZeroDivisionError("the trial divided by zero")
 
     monkeypatch.setattr("worker.dispatcher.run_trial_task", Boom)
-    with serve_in_process(db_url, exclusive=True) as client:
+    with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
         s = wait_done(client.get, sid)
         trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]
@@ -158,7 +158,7 @@ def test_killed_ray_worker_process_is_retried(local_ray, tmp_path):
     db_url = f"sqlite:///{tmp_path / 'kill.db'}"
     spec = {"name": "kill", "env": "mountaincar", "algorithm": "catv", "steps": 400_000, "seeds": 2,
             "grid": {"epsilon": [0.1]}, "curve_points": 10}
-    with serve_in_process(db_url, exclusive=True) as client:
+    with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
         victims = []
         deadline = time.monotonic() + 60

@@ -31,9 +31,9 @@ Alpha = Annotated[float, Query(gt=0, lt=1, description="significance level")]
 
 
 def sweep_out(session, sweep: Sweep) -> SweepOut:  # type: ignore[no-untyped-def]
-    status = queue.refresh_sweep_status(session=session, sweep_id=sweep.id)
-    return SweepOut(id=sweep.id, name=sweep.name, status=status, spec=sweep.spec,
-                    progress=Progress(**queue.progress(session=session, sweep_id=sweep.id)))
+    counts = queue.progress(session=session, sweep_id=sweep.id)
+    status = queue.refresh_sweep_status(session=session, sweep_id=sweep.id, counts=counts)
+    return SweepOut(id=sweep.id, name=sweep.name, status=status, spec=sweep.spec, progress=Progress(**counts))
 
 
 @router.post("/sweeps", status_code=201, response_model=Created, dependencies=[WriteAuth])
