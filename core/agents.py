@@ -37,6 +37,7 @@ from core.traces import (
     committed_values,
     move_to,
     moved_committed_values,
+    start_column,
     step_group,
 )
 
@@ -118,7 +119,7 @@ def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon,
     low, high, width, tiles, offsets,
-    ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+    ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
     c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
     a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, a_done,
     steps, curve_points, agent_rng, env_rng, record,
@@ -155,16 +156,15 @@ def run_agent(
     a_step = np.zeros(n_a)
     curve = np.zeros(curve_points)
 
-    n_active = ring_idx.shape[0]
+    n_active = ring_idx.shape[1]
     idx = np.empty(n_active, dtype=np.int32)  # the current state's active features
     idx_next = np.empty(n_active, dtype=np.int32)
     cell = np.empty((low.shape[0], offsets), dtype=np.int64)
     state = env_reset(env, env_rng, env_params)
     tile_indices_into(state, low, high, width, tiles, offsets, idx, cell)
     for p in range(n_active):
-        ring_idx[p, 0] = idx[p]
-    for cls in range(3):
-        count[cls, 0] = sizes[cls]
+        ring_idx[0, p] = idx[p]
+    start_column(count, var_count, sizes, 0)
     committed_values(c_w, c_cw, sizes, idx, c_comm)
     committed_values(a_w, a_cw, sizes, idx, a_comm)
     r_bar = 0.0
@@ -200,7 +200,7 @@ def run_agent(
             events += 1
             nxt = env_reset(env, env_rng, env_params)
         tile_indices_into(nxt, low, high, width, tiles, offsets, idx_next, cell)
-        m = move_to(ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+        m = move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
                     t, idx, idx_next)
         if 2 * m > n_active:  # a reset: summing afresh is cheaper
             committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)

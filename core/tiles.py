@@ -112,7 +112,8 @@ def tile_indices_into(state, low, high, width, tiles, k, out, cell):
             nj = tiles[j] + 1
             block = (tiles[i] + 1) * nj
             for oi in range(k):
+                row = base + oi * k * block + cell[i, oi] * nj
                 for oj in range(k):
-                    out[pos] = base + (oi * k + oj) * block + cell[i, oi] * nj + cell[j, oj]
-                    pos += 1
+                    out[pos + oj] = row + oj * block + cell[j, oj]
+                pos += k
             base += k * k * block

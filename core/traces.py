@@ -15,9 +15,12 @@ value at a state ``s`` needs ``x(s_j) . x(s)`` for each of them.  Every tiling h
 one active feature in a block of its own, so that product is a sum over the
 tilings where the two states share their tile; each class of tiling (bias,
 single, pair; ``core.tiles``) has one weight, so ``x(s_j) . x(s) = sum_class
-weight^2 * matches`` with integer match counts.  When the state moves, only the
-tilings whose tile changed alter the counts: they are kept in O(changed x ring)
-exact integer operations.
+weight^2 * matches`` with integer match counts.  A pair tiling matches where both
+of its variables' tiles match, so with ``m_i`` the number of offsets at which
+variable ``i``'s tiles match, the singles match ``sum_i m_i`` times and the pairs
+``sum_{i<j} m_i m_j``: when the state moves, only the changed *single* tilings are
+looked up in the stored states (O(changed singles x ring) exact integer operations),
+not the many pair tilings each of them drags along.
 
 Finished vectors are written into ``w`` in batches of ``COMMIT_EVERY``.  Successive
 states share most tiles, so a batch is written by telescoping: with ``P_j`` the
@@ -52,10 +55,10 @@ def trace_length(lam: float, threshold: float) -> int:
 
 
 class History(NamedTuple):
-    # int32[n_active, ring]: active features of the state of step j in column j % ring
-    # (position-major: one position's features over the recent steps are contiguous)
+    # int32[ring, n_active]: active features of the state of step j in row j % ring
     ring_idx: np.ndarray
     count: np.ndarray  # int64[3, ring]: per class, tilings where that state shares the current tile
+    var_count: np.ndarray  # int64[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
     changed: np.ndarray  # int64[n_active]: the positions whose tile changed at the last move
     # the log of tile changes, event e at e % cap: position, old feature, new feature
@@ -76,10 +79,11 @@ class Group(NamedTuple):
     done: np.ndarray  # int64[1]: the last committed step
 
 
-def make_history(n_active: int, sizes: np.ndarray, longest: int) -> History:
+def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) -> History:
     ring = longest + COMMIT_EVERY + 1
     cap = ring * n_active  # every position may change at every step (a reset)
-    return History(np.zeros((n_active, ring), dtype=np.int32), np.zeros((3, ring), dtype=np.int64),
+    return History(np.zeros((ring, n_active), dtype=np.int32), np.zeros((3, ring), dtype=np.int64),
+                   np.zeros((n_vars, ring), dtype=np.int64),
                    sizes.astype(np.int64), np.zeros(n_active, dtype=np.int64),
                    np.zeros(cap, dtype=np.int32), np.zeros(cap, dtype=np.int32),
                    np.zeros(cap, dtype=np.int32), np.zeros(ring, dtype=np.int64),
@@ -124,14 +128,18 @@ def committed_values(w, cw, sizes, idx, out):
 @njit(cache=True)
 def moved_committed_values(w, cw, sizes, changed, m, idx_old, idx_new, values, out):
     """out = committed values at the new state, from ``values`` at the old one (w unchanged)."""
+    n_k = w.shape[1]
     n01 = sizes[0] + sizes[1]
-    for k in range(w.shape[1]):
-        total = values[k]
-        for q in range(m):
-            p = changed[q]
-            cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
-            total += cw[k, cls] * (w[idx_new[p], k] - w[idx_old[p], k])
-        out[k] = total
+    for k in range(n_k):
+        out[k] = values[k]
+    # learner-inner: one feature's learners share a cache line and their sums are independent
+    for q in range(m):
+        p = changed[q]
+        cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
+        new = idx_new[p]
+        old = idx_old[p]
+        for k in range(n_k):
+            out[k] += cw[k, cls] * (w[new, k] - w[old, k])
 
 
 @njit(cache=True)
@@ -139,29 +147,35 @@ def add_pending(ring_g, ring_c, cw2, count, first, last, out):
     """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the uncommitted vectors' share."""
     ring = ring_g.shape[0]
     first = max(first, 0)
-    slot = first % ring  # stepped by hand below: an integer division per entry is slow
-    for _ in range(first, last + 1):
-        for k in range(ring_g.shape[1]):
+    for k in range(ring_g.shape[1]):
+        total = out[k]  # a local sum: out[k] in memory would be reloaded every entry
+        slot = first % ring  # stepped by hand below: an integer division per entry is slow
+        for _ in range(first, last + 1):
             g = ring_g[slot, k]
             if g != 0.0:
                 overlap = cw2[k, 0] * count[0, slot] + cw2[k, 1] * count[1, slot] + cw2[k, 2] * count[2, slot]
-                out[k] += ring_c[slot, k] * g * overlap
-        slot += 1
-        if slot == ring:
-            slot = 0
+                total += ring_c[slot, k] * g * overlap
+            slot += 1
+            if slot == ring:
+                slot = 0
+        out[k] = total
 
 
 @njit(cache=True)
-def move_to(ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+def move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
             t, idx_now, idx_new):
     """Store the state of step t+1, log its tile changes and make every stored state's
-    match counts refer to it.  Returns the number of changed positions (in ``changed``)."""
-    ring = ring_idx.shape[1]
+    match counts refer to it.  Returns the number of changed positions (in ``changed``).
+
+    A pair tiling matches where both its variables' tiles match, so the pair count is
+    sum_{i<j} m_i m_j over the per-variable counts m_i: only the changed single
+    positions are looked up in the stored states, not the many pairs they drag along."""
+    ring, n_active = ring_idx.shape
     cap = ev_pos.shape[0]
     e = ev_count[0]
     ev_start[t % ring] = e
     m = 0
-    for p in range(ring_idx.shape[0]):
+    for p in range(n_active):
         if idx_now[p] != idx_new[p]:
             changed[m] = p
             m += 1
@@ -171,23 +185,45 @@ def move_to(ring_idx, count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, e
             ev_new[slot] = idx_new[p]
             e += 1
     ev_count[0] = e
+    n_vars = var_count.shape[0]
+    k = sizes[1] // n_vars
     n01 = sizes[0] + sizes[1]
     for q in range(m):
         p = changed[q]
+        if p >= n01:  # ascending: the singles come first
+            break
         old = idx_now[p]
         new = idx_new[p]
-        cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
+        row = (p - sizes[0]) // k
         # over all columns at once: a stale column's counts are reset before use
         for slot in range(ring):
-            f = ring_idx[p, slot]
-            count[cls, slot] += (1 if f == new else 0) - (1 if f == old else 0)
+            f = ring_idx[slot, p]
+            var_count[row, slot] += (1 if f == new else 0) - (1 if f == old else 0)
+    if m > 0:
+        for slot in range(ring):
+            singles = 0
+            squares = 0
+            for i in range(n_vars):
+                c = var_count[i, slot]
+                singles += c
+                squares += c * c
+            count[1, slot] = singles
+            count[2, slot] = (singles * singles - squares) // 2
     nxt = (t + 1) % ring
-    for p in range(ring_idx.shape[0]):
-        ring_idx[p, nxt] = idx_new[p]
+    for p in range(n_active):
+        ring_idx[nxt, p] = idx_new[p]
     # the new state matches itself everywhere (it is the current state from now on)
-    for cls in range(3):
-        count[cls, nxt] = sizes[cls]
+    start_column(count, var_count, sizes, nxt)
     return m
+
+
+@njit(cache=True)
+def start_column(count, var_count, sizes, slot):
+    """The counts of the state in column ``slot`` when it is the current state: all match."""
+    for cls in range(3):
+        count[cls, slot] = sizes[cls]
+    for i in range(var_count.shape[0]):
+        var_count[i, slot] = sizes[1] // var_count.shape[0]
 
 
 @njit(cache=True)
@@ -214,43 +250,53 @@ def step_group(ring_g, ring_c, pw, t, g, step):
 
 @njit(cache=True)
 def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, ev_new, ev_start, upto):
-    """Write the vectors done[0]+1 .. upto (their L steps over) into w, by telescoping."""
+    """Write the vectors done[0]+1 .. upto (their L steps over) into w, by telescoping.
+
+    Learner-inner, so that each logged change is read once; every learner still
+    receives its additions in the same order."""
     first = done[0] + 1
     if upto < first:
         return
     ring = ring_g.shape[0]
     cap = ev_pos.shape[0]
+    n_k = w.shape[1]
     n01 = sizes[0] + sizes[1]
     last_slot = upto % ring
-    for k in range(w.shape[1]):
-        live = False
-        s = first % ring
-        for _ in range(first, upto + 1):
-            live = live or ring_g[s, k] != 0.0
-            s += 1
-            if s == ring:
-                s = 0
-        if not live:  # an unchosen type's learner: nothing to write
-            continue
-        running = 0.0
-        s = first % ring
-        for _ in range(first, upto):
-            running += ring_c[s, k] * ring_g[s, k]
-            s_next = s + 1 if s + 1 < ring else 0
-            if running != 0.0:
-                for e in range(ev_start[s], ev_start[s_next]):
-                    slot = e % cap
-                    p = ev_pos[slot]
-                    add = running * cw[k, 0 if p < sizes[0] else (1 if p < n01 else 2)]
-                    w[ev_old[slot], k] += add
-                    w[ev_new[slot], k] -= add
-            s = s_next
-        running += ring_c[last_slot, k] * ring_g[last_slot, k]
-        p = 0
-        for cls in range(3):
-            end = p + sizes[cls]
-            add = running * cw[k, cls]
-            while p < end:
-                w[ring_idx[p, last_slot], k] += add
-                p += 1
+    live = np.zeros(n_k, dtype=np.bool_)  # an unchosen type's learner has nothing to write
+    s = first % ring
+    for _ in range(first, upto + 1):
+        for k in range(n_k):
+            live[k] = live[k] or ring_g[s, k] != 0.0
+        s = s + 1 if s + 1 < ring else 0
+    running = np.zeros(n_k)
+    s = first % ring
+    for _ in range(first, upto):
+        for k in range(n_k):
+            if live[k]:
+                running[k] += ring_c[s, k] * ring_g[s, k]
+        s_next = s + 1 if s + 1 < ring else 0
+        for e in range(ev_start[s], ev_start[s_next]):
+            slot = e % cap
+            p = ev_pos[slot]
+            cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
+            old = ev_old[slot]
+            new = ev_new[slot]
+            for k in range(n_k):
+                if live[k] and running[k] != 0.0:
+                    add = running[k] * cw[k, cls]
+                    w[old, k] += add
+                    w[new, k] -= add
+        s = s_next
+    for k in range(n_k):
+        if live[k]:
+            running[k] += ring_c[last_slot, k] * ring_g[last_slot, k]
+    p = 0
+    for cls in range(3):
+        end = p + sizes[cls]
+        while p < end:
+            f = ring_idx[last_slot, p]
+            for k in range(n_k):
+                if live[k]:
+                    w[f, k] += running[k] * cw[k, cls]
+            p += 1
     done[0] = upto

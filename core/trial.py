@@ -51,8 +51,8 @@ def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tu
     actor_init[1 : 2 * n : 2] = initial_sigma_preference() * per_feature
     thr = r["trace_threshold"]
     longest = max(trace_length(r["lambda_w"], thr), trace_length(r["lambda_theta"], thr))
-    history = make_history(coder.n_active, coder.sizes, longest)
-    ring = history.ring_idx.shape[1]
+    history = make_history(coder.n_active, coder.sizes, len(coder.low), longest)
+    ring = history.ring_idx.shape[0]
     critics = make_group(coder.n_features, np.array(critic_cw), r["lambda_w"], thr, ring,
                          np.zeros(len(critic_cw)))
     actors = make_group(coder.n_features, np.array(actor_cw), r["lambda_theta"], thr, ring,
