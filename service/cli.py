@@ -1,10 +1,12 @@
-"""The ``mlsweep`` command line: serve, worker, submit, status, results."""
+"""The ``mlsweep`` command line: serve, worker, migrate, submit, status, results, reproduce."""
 
 import argparse
+import contextlib
 import json
 import os
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -125,8 +127,6 @@ def scaled(spec: dict[str, Any], seeds: int | None, steps_scale: float) -> dict[
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
-    import contextlib
-
     from service.report import fetch, write_report
 
     spec_dir = Path(args.specs)
@@ -139,7 +139,9 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     start = time.monotonic()
-    with contextlib.ExitStack() as stack:
+    kept = args.url or out / "mlsweep.db"
+    with contextlib.ExitStack() as stack, _interruptible(f"finished trials are kept in {kept}; "
+                                                          "the same command resumes"):
         if args.url:
             client = Client(args.url)
         else:  # an embedded service on SQLite in the output folder
@@ -165,6 +167,17 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     path = write_report(data, out, header)
     print(f"report: {path} ({wall / 60:.1f} min)")
     return 0
+
+
+@contextlib.contextmanager
+def _interruptible(resume: str) -> Iterator[None]:
+    """Ctrl-C ends a long wait with a hint, not a traceback (which Ray's exception hook
+    would try to report to a cluster that the same Ctrl-C is taking down)."""
+    try:
+        yield
+    except KeyboardInterrupt:
+        print(f"\nmlsweep: interrupted; {resume}", file=sys.stderr)
+        raise SystemExit(130) from None
 
 
 def embedded_service(db: str, lease_seconds: float = 60.0):  # type: ignore[no-untyped-def]
@@ -200,13 +213,14 @@ def cmd_submit(args: argparse.Namespace) -> int:
     print(f"sweep {created['id']}: {created['n_configs']} configurations, {created['n_trials']} trials")
     if not args.wait:
         return 0
-    while True:
-        sweep = client.sweep(created["id"])
-        print("\r" + _bar(sweep["progress"]), end="", file=sys.stderr, flush=True)
-        if sweep["status"] in ("done", "failed", "cancelled"):
-            print(file=sys.stderr)
-            break
-        time.sleep(1.0)
+    with _interruptible(f"the sweep goes on; `mlsweep status {created['id']}` follows it"):
+        while True:
+            sweep = client.sweep(created["id"])
+            print("\r" + _bar(sweep["progress"]), end="", file=sys.stderr, flush=True)
+            if sweep["status"] in ("done", "failed", "cancelled"):
+                print(file=sys.stderr)
+                break
+            time.sleep(1.0)
     print_results(client, created["id"], 0.05)
     return 0 if sweep["status"] == "done" else 1
 

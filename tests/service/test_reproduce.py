@@ -1,7 +1,14 @@
 """`mlsweep reproduce` on a tiny run writes the report with its tables and real PNG figures;
 /compare agrees with SciPy."""
 
+import contextlib
+import os
 import re
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -59,3 +66,42 @@ def test_compare_endpoint_agrees_with_scipy(local_ray, tmp_path):
     for row in out["rows"] + [out["best"]]:
         x, y = returns[row["a"]], returns[row["b"]]
         assert row["p_value"] == pytest.approx(sp.ttest_ind(x, y, equal_var=row["equal_var"]).pvalue, rel=1e-12)
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_reproduce_at_once_and_the_same_command_resumes(tmp_path):
+    out = tmp_path / "report"
+    command = [sys.executable, "-m", "service.cli", "reproduce", "mc-trace", "--seeds", "3",
+               "--steps-scale", "0.1", "--out", str(out)]
+    db = out / "mlsweep.db"
+
+    def done_trials() -> dict[int, tuple[int, float]]:
+        if not db.exists():
+            return {}
+        with contextlib.closing(sqlite3.connect(db)) as conn:
+            try:
+                rows = conn.execute("SELECT id, attempts, total_return FROM trial WHERE status = 'done'").fetchall()
+            except sqlite3.OperationalError:  # the schema is not there yet
+                return {}
+        return {i: (attempts, total) for i, attempts, total in rows}
+
+    # a terminal's Ctrl-C goes to the whole foreground group: the command and its embedded Ray
+    proc = subprocess.Popen(command, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    deadline = time.monotonic() + 180
+    while not done_trials() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    before = done_trials()
+    assert before, "no trial finished"
+    os.killpg(proc.pid, signal.SIGINT)
+    output, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 130, output
+    assert f"interrupted; finished trials are kept in {db}; the same command resumes" in output
+    assert "Traceback" not in output
+    assert len(before) < 27, "the run finished before the interrupt: nothing was tested"
+
+    rerun = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    assert rerun.returncode == 0, rerun.stderr
+    after = done_trials()
+    assert len(after) == 27 and (out / "README.md").exists()
+    assert {i: after[i] for i in before} == before  # kept as they were: not run again
