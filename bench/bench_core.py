@@ -1,6 +1,10 @@
 """Speed of core.run_trial beside the plain reference, compile and start-up times, and
 the estimated time of the thesis' sweeps (SPEC §7) on this machine.
 
+The estimate runs full-length trials of some of each sweep's own configurations: a
+trial's cost grows with the tiles that change per step, i.e. with what the agent
+learns, so the default parameters (which learn little) would underestimate it.
+
     .venv/bin/python bench/bench_core.py [--quick]
 
 Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
@@ -8,6 +12,7 @@ Run by hand, not in CI: the figures are medians of a few runs on a shared machin
 
 import argparse
 import os
+import random
 import statistics
 import subprocess
 import sys
@@ -19,6 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
+from service.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
 # The thesis' own C++ code on this kind of machine, microseconds per step (issue #2).
@@ -26,17 +32,7 @@ THESIS_US = {("cartpole", "ac"): 23.0, ("cartpole", "catv"): 62.0, ("cartpole", 
              ("mountaincar", "ac"): 5.9, ("mountaincar", "catv"): 16.9}
 GOALS = {("mountaincar", "catv"): 400_000, ("mountaincar", "ac"): 600_000, ("cartpole", "catv"): 150_000,
          ("cartpole", "double_ac"): 100_000, ("cartpole", "ac"): 250_000}
-# SPEC §7: (id, env, algorithm, configurations); every sweep has 30 seeds.
-SWEEPS = [
-    ("cp-trace", "cartpole", "double_ac", 9), ("cp-high-step", "cartpole", "double_ac", 16),
-    ("cp-avg-reward", "cartpole", "double_ac", 9), ("cp-epsilon", "cartpole", "catv", 8),
-    ("cp-low-step (truncated + clipped)", "cartpole", "double_ac", 32), ("cp-single", "cartpole", "ac", 16),
-    ("mc-trace", "mountaincar", "catv", 9), ("mc-epsilon", "mountaincar", "catv", 8),
-    ("mc-avg-reward", "mountaincar", "catv", 9), ("mc-low-step (clipped + truncated)", "mountaincar", "catv", 32),
-    ("mc-single", "mountaincar", "ac", 16), ("mc-double-ac (low-step grid)", "mountaincar", "double_ac", 16),
-]
-STEPS = {"cartpole": 10_000, "mountaincar": 1_000_000}
-SEEDS = 30
+SPECS = ROOT / "specs" / "thesis"
 
 
 def thesis_params(env: str) -> dict:
@@ -103,17 +99,25 @@ def main() -> None:
     print("(steps per second, medians; the reference over short runs)")
     print()
     cpus = os.cpu_count() or 1
+    per_sweep = 1 if args.quick else 3
+    print(f"estimated time of the sweeps of SPEC §7 (specs/thesis): {per_sweep} of each sweep's configurations"
+          " (fixed choice), one full-length trial each")
+    print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'s/trial':>8s} {'core-hours':>11s}")
     total = 0.0
-    print(f"{'sweep (SPEC §7)':36s} {'trials':>7s} {'steps':>14s} {'core-hours':>11s}")
-    for name, env, algorithm, configs in SWEEPS:
-        trials = configs * SEEDS
-        steps = trials * STEPS[env]
-        seconds = steps / rates[env, algorithm]
-        total += seconds
-        print(f"{name:36s} {trials:7d} {steps:14,d} {seconds / 3600:11.2f}")
+    seen: set[str] = set()
+    for path in sorted(SPECS.glob("*.json")):
+        spec = SweepSpec.model_validate_json(path.read_text())
+        configs, seeds = expand(spec, max_trials=10**9)
+        chosen = random.Random(path.stem).sample(configs, min(per_sweep, len(configs)))
+        seconds = statistics.mean(core.run_trial(c.env, c.algorithm, c.params, c.steps, 0, c.curve_points).seconds
+                                  for c in chosen)
+        trials = sum(c.hash not in seen for c in configs) * len(seeds)  # a shared configuration runs once
+        seen.update(c.hash for c in configs)
+        total += seconds * trials
+        print(f"{path.stem:24s} {spec.algorithm:10s} {trials:7d} {trials * spec.steps:15,d} {seconds:8.2f}"
+              f" {seconds * trials / 3600:11.2f}")
     print(f"all sweeps: {total / 3600:.2f} core-hours, {total / 3600 / cpus:.2f} h on {cpus} CPUs"
           " (goal: under an hour)")
-
 
 if __name__ == "__main__":
     main()
