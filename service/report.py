@@ -253,7 +253,8 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str) -> Path:
     parts = [f"# Reproduction of the thesis' experiments\n\n{header}\n"]
     for key, d in sweeps.items():
         fig = sensitivity_figure(d, out)
-        parts += [f"## {key}: {d.spec['name']}", "",
+        name = d.spec["name"]
+        parts += [f"## {name}" if name.startswith(f"{key}:") else f"## {key}: {name}", "",
                   f"{d.spec['env']}, {d.spec['algorithm']}, {len(d.configs)} configurations, "
                   f"{d.spec['steps']:,} steps, {len(d.trials) // max(1, len(d.configs))} seeds each.", "",
                   "Total return, mean ± standard error:", "", config_table(d), ""]
