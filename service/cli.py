@@ -151,13 +151,14 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
             spec = scaled(json.loads((spec_dir / f"{i}.json").read_text()), args.seeds, args.steps_scale)
             submitted[i] = client.submit(spec)["id"]
             print(f"{i}: sweep {submitted[i]}", file=sys.stderr)
+        progress = Progress()
         while True:
             sweeps = [client.sweep(s) for s in submitted.values()]
             total = {k: sum(s["progress"][k] for s in sweeps) for k in ("total", "pending", "running", "done",
                                                                           "failed", "cancelled")}
-            print("\r" + _bar(total), end="", file=sys.stderr, flush=True)
-            if all(s["status"] in ("done", "failed", "cancelled") for s in sweeps):
-                print(file=sys.stderr)
+            finished = all(s["status"] in ("done", "failed", "cancelled") for s in sweeps)
+            progress.show(total, finished)
+            if finished:
                 break
             time.sleep(1.0)
         data = {i: fetch(client, i, sid) for i, sid in submitted.items()}
@@ -200,6 +201,26 @@ def load_spec(path: str) -> dict[str, Any]:
     return spec
 
 
+class Progress:
+    """A progress bar redrawn in place on a terminal; in a log (stderr not a terminal),
+    a line when the count has moved, at most every ``every`` seconds, and the last one."""
+
+    def __init__(self, every: float = 30.0) -> None:
+        self.tty = sys.stderr.isatty()
+        self.every = every
+        self.last: tuple[str, float] | None = None
+
+    def show(self, p: dict[str, int], finished: bool) -> None:
+        bar = _bar(p)
+        if self.tty:
+            print("\r" + bar, end="\n" if finished else "", file=sys.stderr, flush=True)
+            return
+        now = time.monotonic()
+        if finished or self.last is None or (bar != self.last[0] and now - self.last[1] >= self.every):
+            print(bar, file=sys.stderr, flush=True)
+            self.last = (bar, now)
+
+
 def _bar(p: dict[str, int], width: int = 30) -> str:
     finished = p["done"] + p["failed"] + p["cancelled"]
     filled = int(width * finished / max(1, p["total"]))
@@ -214,11 +235,12 @@ def cmd_submit(args: argparse.Namespace) -> int:
     if not args.wait:
         return 0
     with _interruptible(f"the sweep goes on; `mlsweep status {created['id']}` follows it"):
+        progress = Progress()
         while True:
             sweep = client.sweep(created["id"])
-            print("\r" + _bar(sweep["progress"]), end="", file=sys.stderr, flush=True)
-            if sweep["status"] in ("done", "failed", "cancelled"):
-                print(file=sys.stderr)
+            finished = sweep["status"] in ("done", "failed", "cancelled")
+            progress.show(sweep["progress"], finished)
+            if finished:
                 break
             time.sleep(1.0)
     print_results(client, created["id"], 0.05)

@@ -1,0 +1,28 @@
+"""The command line's own behaviour, apart from the service it talks to."""
+
+import pytest
+
+from service.cli import Progress, _interruptible
+
+
+def counts(done: int, total: int = 4) -> dict[str, int]:
+    return {"total": total, "pending": total - done, "running": 0, "done": done, "failed": 0, "cancelled": 0}
+
+
+def test_progress_in_a_log_is_one_line_per_change_at_most_every_interval(capsys, monkeypatch):
+    clock = iter([0.0, 1.0, 2.0, 40.0, 41.0, 42.0])
+    monkeypatch.setattr("service.cli.time.monotonic", lambda: next(clock))
+    progress = Progress(every=30.0)  # capsys' stderr is not a terminal
+    for done, finished in [(0, False), (1, False), (1, False), (2, False), (3, False), (4, True)]:
+        progress.show(counts(done), finished)
+    lines = capsys.readouterr().err.splitlines()
+    assert "\r" not in "".join(lines)
+    # the first; 1 at t=1 and t=2 held back (under 30 s); 2 at t=40; 3 at t=41 held back; the last
+    assert [line.split("]")[1].split("(")[0].strip() for line in lines] == ["0/4", "2/4", "4/4"]
+
+
+def test_ctrl_c_while_waiting_exits_130_with_the_hint(capsys):
+    with pytest.raises(SystemExit) as stop, _interruptible("the same command resumes"):
+        raise KeyboardInterrupt
+    assert stop.value.code == 130
+    assert capsys.readouterr().err.strip() == "mlsweep: interrupted; the same command resumes"
