@@ -240,6 +240,8 @@ COMPARISONS = [
      ["cp-low-step-truncated", "cp-low-step-clipped", "cp-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car: multilevel (clipped, truncated) vs single-level (thesis fig. 4.17)",
      ["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], ["alpha_w", "alpha_theta"]),
+    ("Mountain car: multilevel (clipped) vs single-level (thesis fig. 4.17, without the truncated sweep)",
+     ["mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
     ("Cart pole: multilevel with a stable type-level critic (alpha_w_hat 1e-4) vs single-level",
      ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
 ]
@@ -262,9 +264,12 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str) -> Path:
             parts += ["Goals reached, mean ± standard error:", "", config_table(d, "events_mean"), ""]
         parts += [significance_summary(d), "", f"![{key}]({fig.name})", "", "Beyond the thesis:", "",
                   extra_measures(d), ""]
+    written: list[set[str]] = []
     for title, keys, params in COMPARISONS:
-        if all(k in sweeps for k in keys):
+        # a comparison of fewer sweeps only stands in for a fuller one that cannot be made
+        if all(k in sweeps for k in keys) and not any(set(keys) <= w for w in written):
             parts += [algorithm_comparison(title, [sweeps[k] for k in keys], params), ""]
+            written.append(set(keys))
     for name, multi, single in CURVES:
         if multi in sweeps and single in sweeps:
             series = []

@@ -23,7 +23,7 @@ pytestmark = pytest.mark.ray
 
 def test_tiny_reproduction_writes_the_report(tmp_path, local_ray):
     out = tmp_path / "report"
-    ids = ["cp-trace", "cp-low-step-clipped", "cp-single", "mc-trace"]
+    ids = ["cp-trace", "cp-low-step-clipped", "cp-single", "mc-trace", "mc-low-step-clipped", "mc-single"]
     assert main(["reproduce", *ids, "--seeds", "3", "--steps-scale", "0.01", "--out", str(out)]) == 0
     text = (out / "README.md").read_text()
     for key in ids:
@@ -34,6 +34,8 @@ def test_tiny_reproduction_writes_the_report(tmp_path, local_ray):
     assert "Goals reached" in text  # mountain car also as goals
     assert re.search(r"Of 36 pairwise comparisons, \d+ are not significantly different", text)
     assert "multilevel (truncated, clipped) vs single-level" not in text  # needs the truncated sweep too
+    # without it, mountain car's comparison is clipped against single-level alone
+    assert "### Mountain car: multilevel (clipped) vs single-level (thesis fig. 4.17, without the truncated" in text
     assert "### Learning curves: cp-multilevel-vs-single" in text
     assert image.imread(out / "cp-multilevel-vs-single-curves.png").std() > 0
 
