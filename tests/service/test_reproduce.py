@@ -74,7 +74,7 @@ def test_compare_endpoint_agrees_with_scipy(local_ray, tmp_path):
 def test_ctrl_c_stops_reproduce_at_once_and_the_same_command_resumes(tmp_path):
     out = tmp_path / "report"
     command = [sys.executable, "-m", "service.cli", "reproduce", "mc-trace", "--seeds", "3",
-               "--steps-scale", "0.1", "--out", str(out)]
+               "--steps-scale", "0.4", "--out", str(out)]  # ~30 s of trials: time to interrupt
     db = out / "mlsweep.db"
 
     def done_trials() -> dict[int, tuple[int, float]]:
@@ -95,12 +95,12 @@ def test_ctrl_c_stops_reproduce_at_once_and_the_same_command_resumes(tmp_path):
         time.sleep(0.2)
     before = done_trials()
     assert before, "no trial finished"
+    assert len(before) < 27, "the run finished before the interrupt: nothing was tested"
     os.killpg(proc.pid, signal.SIGINT)
     output, _ = proc.communicate(timeout=60)
     assert proc.returncode == 130, output
     assert f"interrupted; finished trials are kept in {db}; the same command resumes" in output
     assert "Traceback" not in output
-    assert len(before) < 27, "the run finished before the interrupt: nothing was tested"
 
     rerun = subprocess.run(command, capture_output=True, text=True, timeout=600)
     assert rerun.returncode == 0, rerun.stderr
