@@ -88,8 +88,9 @@ def test_ctrl_c_stops_reproduce_at_once_and_the_same_command_resumes(tmp_path):
         return {i: (attempts, total) for i, attempts, total in rows}
 
     # a terminal's Ctrl-C goes to the whole foreground group: the command and its embedded Ray
+    # (SIGINT as in a terminal: a test run started in the background inherits it ignored)
     proc = subprocess.Popen(command, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
+                            text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 180
     while not done_trials() and time.monotonic() < deadline:
         time.sleep(0.2)
