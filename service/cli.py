@@ -151,16 +151,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
             spec = scaled(json.loads((spec_dir / f"{i}.json").read_text()), args.seeds, args.steps_scale)
             submitted[i] = client.submit(spec)["id"]
             print(f"{i}: sweep {submitted[i]}", file=sys.stderr)
-        progress = Progress()
-        while True:
-            sweeps = [client.sweep(s) for s in submitted.values()]
-            total = {k: sum(s["progress"][k] for s in sweeps) for k in ("total", "pending", "running", "done",
-                                                                          "failed", "cancelled")}
-            finished = all(s["status"] in ("done", "failed", "cancelled") for s in sweeps)
-            progress.show(total, finished)
-            if finished:
-                break
-            time.sleep(1.0)
+        wait_for_sweeps(client, list(submitted.values()))
         data = {i: fetch(client, i, sid) for i, sid in submitted.items()}
     wall = time.monotonic() - start
     header = (f"Sweeps: {', '.join(ids)}; seeds {args.seeds or 'as specified'}, steps x {args.steps_scale:g}; "
@@ -221,6 +212,19 @@ class Progress:
             self.last = (bar, now)
 
 
+def wait_for_sweeps(client: Client, sweep_ids: list[int]) -> list[dict[str, Any]]:
+    """Poll the sweeps, showing their trials' progress summed, until every one has ended."""
+    progress = Progress()
+    while True:
+        sweeps = [client.sweep(i) for i in sweep_ids]
+        total = {k: sum(s["progress"][k] for s in sweeps) for k in sweeps[0]["progress"]}
+        finished = all(s["status"] in ("done", "failed", "cancelled") for s in sweeps)
+        progress.show(total, finished)
+        if finished:
+            return sweeps
+        time.sleep(1.0)
+
+
 def _bar(p: dict[str, int], width: int = 30) -> str:
     finished = p["done"] + p["failed"] + p["cancelled"]
     filled = int(width * finished / max(1, p["total"]))
@@ -235,14 +239,7 @@ def cmd_submit(args: argparse.Namespace) -> int:
     if not args.wait:
         return 0
     with _interruptible(f"the sweep goes on; `mlsweep status {created['id']}` follows it"):
-        progress = Progress()
-        while True:
-            sweep = client.sweep(created["id"])
-            finished = sweep["status"] in ("done", "failed", "cancelled")
-            progress.show(sweep["progress"], finished)
-            if finished:
-                break
-            time.sleep(1.0)
+        (sweep,) = wait_for_sweeps(client, [created["id"]])
     print_results(client, created["id"], 0.05)
     return 0 if sweep["status"] == "done" else 1
 
