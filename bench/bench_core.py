@@ -85,12 +85,10 @@ def main() -> None:
     header = f"{'env':12s} {'algorithm':10s} {'run_trial':>12s} {'reference':>11s} {'ratio':>8s}" \
              f" {'us/step':>8s} {'thesis C++':>11s} {'goal':>9s}"
     print(header + "\n" + "-" * len(header))
-    rates = {}
     for env in ("cartpole", "mountaincar"):
         for algorithm in ("ac", "catv", "double_ac"):
             fast = fast_rate(env, algorithm, fast_steps[env], repeats)
             ref = reference_rate(env, algorithm, ref_steps, 3)
-            rates[env, algorithm] = fast
             thesis = THESIS_US.get((env, algorithm))
             goal = GOALS.get((env, algorithm))
             print(f"{env:12s} {algorithm:10s} {fast:12,.0f} {ref:11,.0f} {fast / ref:8.0f}"
@@ -118,6 +116,7 @@ def main() -> None:
               f" {seconds * trials / 3600:11.2f}")
     print(f"all sweeps: {total / 3600:.2f} core-hours, {total / 3600 / cpus:.2f} h on {cpus} CPUs"
           " (goal: under an hour)")
+
 
 if __name__ == "__main__":
     main()
