@@ -67,10 +67,13 @@ def env_reset(env, rng, env_params):
 
 
 @njit(cache=True)
-def choose_greedy_type(values, n, epsilon, rng):
-    """Epsilon-greedy over the type values values[:n], ties broken uniformly at random."""
+def choose_greedy_type(values, n, epsilon, greedy_first, rng):
+    """Epsilon-greedy over the type values values[:n], ties broken uniformly at random;
+    with ``greedy_first`` the greedy type is always 0, as in the thesis' code."""
     if rng.random() < epsilon:
         return min(int(rng.random() * n), n - 1)
+    if greedy_first:
+        return 0
     best = values[0]
     for i in range(1, n):
         best = max(best, values[i])
@@ -117,7 +120,7 @@ def choose_softmax_type(probs, u):
 @njit(cache=True)
 def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
-    alphas, epsilon,
+    alphas, epsilon, greedy_first,
     low, high, width, tiles, offsets,
     ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
     c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
@@ -183,7 +186,7 @@ def run_agent(
             softmax(pref, 2 * n, probs)
             d = choose_softmax_type(probs, agent_rng.random()) if n > 1 else 0
         else:
-            d = choose_greedy_type(v_now, n, epsilon, agent_rng) if n > 1 else 0
+            d = choose_greedy_type(v_now, n, epsilon, greedy_first, agent_rng) if n > 1 else 0
         for i in range(n):
             lo = -1.0 + i * type_width
             sigma[i] = actor_sigma(pref[2 * i + 1], type_width)
@@ -220,7 +223,7 @@ def run_agent(
             delta_hat = reward - r_bar + v_next[n] - v_now[n]
         else:
             target = v_next[0]
-            for i in range(1, n):
+            for i in range(1, 1 if greedy_first else n):
                 target = max(target, v_next[i])
             delta_hat = 0.0
         delta = reward - r_bar + target - v_now[d]

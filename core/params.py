@@ -100,7 +100,12 @@ _DOUBLE_AC = [
     Param("type_features", "binary", str, _one_of("binary", "weighted"),
           "features of the type level: binary tiles, or the weighted ones of §2"),
 ]
-_CATV = [Param("epsilon", 0.1, float, _unit_closed, "action-type exploration")]
+_CATV = [
+    Param("epsilon", 0.1, float, _unit_closed, "action-type exploration"),
+    Param("greedy_type", "argmax", str, _one_of("argmax", "first"),
+          "the greedy type, in the choice and the TD target: the critics' argmax, or always the first "
+          "(the thesis' code, whose NaN comparison never picked another; SPEC §0)"),
+]
 
 _TILES_COMMON = [
     Param("tile_weight_exponent", 0.5, float, _non_negative,

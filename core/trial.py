@@ -15,6 +15,12 @@ from core.policy import initial_sigma_preference
 from core.tiles import TileCoder, make_tile_coder
 from core.traces import Group, History, make_group, make_history, trace_length
 
+# The version of run_trial's results.  Bump it with any change to core that gives a
+# configuration and seed a different result (tests/core/test_golden.py tells): it is
+# part of every configuration's hash, so a results database never mixes two versions'
+# trials, and a worker runs only the trials of its own version.
+RESULTS_VERSION = 1
+
 MAX_STEPS = 100_000_000
 MAX_CURVE_POINTS = 10_000
 
@@ -101,7 +107,7 @@ def run_trial_recorded(
         ENV_CODES[env], np.array(env_params(env, r), dtype=np.float64),
         DOUBLE_AC if algorithm == "double_ac" else CATV, r["n_types"], r["truncated"],
         r["reset_value"] == "zero", r["actor_step_scaling"] == "variance",
-        alphas, float(r.get("epsilon", 0.0)),
+        alphas, float(r.get("epsilon", 0.0)), r.get("greedy_type") == "first",
         coder.low, coder.high, coder.width, coder.tiles, coder.offsets,
         *history, *critics, *actors,
         steps, curve_points, agent_rng, env_rng, actions,

@@ -2,7 +2,8 @@
 
 A configuration is one point of the grid (the cartesian product of ``grid``) over
 ``params`` and the defaults, fully resolved by ``core.params``; its identity is a
-hash of everything that determines its trials' results.
+hash of everything that determines its trials' results, the version of core's
+arithmetic (``core.RESULTS_VERSION``) included.
 """
 
 import hashlib
@@ -14,7 +15,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, field_validator
 
 from core.params import ParameterError, check_env_algorithm, resolve_params
-from core.trial import MAX_CURVE_POINTS, MAX_STEPS
+from core.trial import MAX_CURVE_POINTS, MAX_STEPS, RESULTS_VERSION
 
 MAX_SEED = 2**31 - 1
 MAX_SEEDS = 100_000
@@ -80,12 +81,19 @@ class ExpandedConfig:
     steps: int
     curve_points: int
     hash: str
+    results_version: int = RESULTS_VERSION
 
 
-def config_hash(env: str, algorithm: str, params: dict[str, Any], steps: int, curve_points: int) -> str:
-    """A stable content hash: the same work always hashes the same."""
+def config_hash(env: str, algorithm: str, params: dict[str, Any], steps: int, curve_points: int,
+                results_version: int = RESULTS_VERSION) -> str:
+    """A stable content hash: the same work by the same version of core always hashes the same.
+
+    A new parameter changes every hash of its algorithm: give the stored configurations
+    its default and their new hash in a migration (as alembic/versions/0002 does).
+    """
     canonical = json.dumps({"env": env, "algorithm": algorithm, "params": params, "steps": steps,
-                            "curve_points": curve_points}, sort_keys=True, separators=(",", ":"))
+                            "curve_points": curve_points, "results_version": results_version},
+                           sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(canonical.encode()).hexdigest()
 
 

@@ -75,6 +75,7 @@ class Config(Base):
     params: Mapped[dict[str, Any]] = mapped_column(JSON)  # the full resolved parameters
     steps: Mapped[int] = mapped_column(Integer)
     curve_points: Mapped[int] = mapped_column(Integer)
+    results_version: Mapped[int] = mapped_column(Integer, server_default="1")  # core.RESULTS_VERSION
 
 
 class SweepConfig(Base):

@@ -16,7 +16,7 @@ from sqlalchemy import and_, exists, func, insert, select, update
 from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.orm import Session, aliased
 
-from core.trial import TrialResult
+from core.trial import RESULTS_VERSION, TrialResult
 from service.db.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
 from service.specs import ExpandedConfig, SweepSpec
 
@@ -49,7 +49,8 @@ def enqueue_sweep(
     session.add(sweep)
     session.flush()
     config_rows = [{"hash": c.hash, "env": c.env, "algorithm": c.algorithm, "params": c.params,
-                    "steps": c.steps, "curve_points": c.curve_points} for c in configs]
+                    "steps": c.steps, "curve_points": c.curve_points, "results_version": c.results_version}
+                   for c in configs]
     for i in range(0, len(config_rows), CHUNK):
         session.execute(_insert(session, Config).on_conflict_do_nothing(index_elements=["hash"]),
                         config_rows[i : i + CHUNK])
@@ -88,10 +89,15 @@ def _seed_filter(seeds: Sequence[int]) -> Any:
 def claim_pending_trials(
     *, session: Session, worker: str, limit: int, lease_seconds: float, now: datetime | None = None
 ) -> list[ClaimedTrial]:
-    """Mark up to ``limit`` pending trials running for ``worker``, oldest first, atomically."""
+    """Mark up to ``limit`` pending trials running for ``worker``, oldest first, atomically.
+
+    Only trials of this code's ``RESULTS_VERSION``: a worker of another version would store
+    numbers that the configuration's hash does not stand for.
+    """
     now = now or utcnow()
-    candidates = (select(Trial.id).where(Trial.status == TrialStatus.pending).order_by(Trial.id)
-                  .limit(limit).with_for_update(skip_locked=True))
+    candidates = (select(Trial.id).join(Config, Config.id == Trial.config_id)
+                  .where(Trial.status == TrialStatus.pending, Config.results_version == RESULTS_VERSION)
+                  .order_by(Trial.id).limit(limit).with_for_update(of=Trial, skip_locked=True))
     claimed = session.execute(
         update(Trial).where(Trial.id.in_(candidates.scalar_subquery()))
         .values(status=TrialStatus.running, worker=worker, attempts=Trial.attempts + 1, started_at=now,

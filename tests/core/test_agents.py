@@ -91,6 +91,21 @@ def test_catv_exploration_extremes_equal_reference():
         assert_same_trial("cartpole", "catv", {"epsilon": epsilon}, steps=1000)
 
 
+@pytest.mark.parametrize("env", ["cartpole", "mountaincar"])
+@pytest.mark.parametrize("n_types", [2, 3])
+def test_catv_thesis_greedy_type_equals_reference(env, n_types):
+    assert_same_trial(env, "catv", {**base(env, "catv"), "greedy_type": "first", "n_types": n_types}, steps=1000)
+
+
+def test_catv_thesis_greedy_type_is_first_but_for_exploration():
+    params = {"greedy_type": "first", "n_types": 3}
+    _, greedy = run_trial_recorded("mountaincar", "catv", {**params, "epsilon": 0.0}, 5000, 3, 10, record=True)
+    assert set(greedy[:, 0]) == {0.0}
+    _, exploring = run_trial_recorded("mountaincar", "catv", {**params, "epsilon": 0.3}, 20000, 3, 10, record=True)
+    counts = np.bincount(exploring[:, 0].astype(int), minlength=3) / 20000
+    np.testing.assert_allclose(counts, [0.8, 0.1, 0.1], atol=0.01)  # 1 - eps + eps/3, eps/3, eps/3
+
+
 def test_ac_is_catv_with_one_type():
     ac, rec_ac = run_trial_recorded("cartpole", "ac", {}, 3000, 5, 10, record=True)
     catv, rec_catv = run_trial_recorded("cartpole", "catv", {"n_types": 1}, 3000, 5, 10, record=True)

@@ -5,14 +5,17 @@ again, so a change to core that alters any trial's arithmetic (a new summation o
 say) would mix two versions' numbers in one table. These fingerprints -- every step's
 action type and action, and the curve -- were taken from the code that computed the
 committed reports (docs/results); a speed-up must leave them as they are. If one fails
-on purpose, the stored trials are no longer reproducible: say so, and start new databases.
+on purpose, bump ``core.RESULTS_VERSION`` (new configurations' hashes then differ from the
+stored ones, and the trials run again) and take the new fingerprints.
 """
 
 import hashlib
 
 import pytest
 
-from core.trial import run_trial_recorded
+from core.trial import RESULTS_VERSION, run_trial_recorded
+
+VERSION = 1  # the results version these fingerprints belong to
 
 CASES = [
     ("cartpole", "ac", {}, 3000, -69.0, 69, "6e0f4892356bcf82"),
@@ -33,3 +36,7 @@ def test_results_are_those_of_the_committed_reports(env, algorithm, params, step
     result, record = run_trial_recorded(env, algorithm, params, steps, 11, 20, record=True)
     assert (result.total_return, result.events) == (total, events)
     assert hashlib.sha256(record.tobytes() + result.curve.tobytes()).hexdigest()[:16] == fingerprint
+
+
+def test_the_fingerprints_are_those_of_the_current_results_version():
+    assert RESULTS_VERSION == VERSION

@@ -109,6 +109,8 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
             if n > 1:
                 if agent_rng.random() < r["epsilon"]:
                     D = min(int(agent_rng.random() * n), n - 1)
+                elif r.get("greedy_type") == "first":
+                    D = 0
                 else:
                     ties = [i for i in range(n) if values[i] == max(values)]
                     D = ties[min(int(agent_rng.random() * len(ties)), len(ties) - 1)] if len(ties) > 1 else ties[0]
@@ -140,7 +142,8 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
             v_hat2 = w_hat.value(x2) if bootstrap else 0.0
             delta_hat = reward - r_bar + v_hat2 - w_hat.value(x)  # line 14
         else:
-            delta = reward - r_bar + max(values2) - values[D]  # Algorithm 2 line 12
+            greedy_next = values2[0] if r.get("greedy_type") == "first" else max(values2)
+            delta = reward - r_bar + greedy_next - values[D]  # Algorithm 2 line 12
         r_bar += r["alpha_r"] * delta
 
         # d log pi / d theta for the chosen type, at s

@@ -1,5 +1,7 @@
 """The results database on SQLite and on PostgreSQL: migrations, the queue, results."""
 
+import hashlib
+import json
 import multiprocessing as mp
 import threading
 from datetime import timedelta
@@ -9,7 +11,7 @@ import pytest
 from alembic.autogenerate import compare_metadata
 from alembic.migration import MigrationContext
 from scipy import stats as sp
-from sqlalchemy import func, inspect, select
+from sqlalchemy import func, inspect, select, text
 
 import core
 from service.db import queue, results
@@ -57,6 +59,47 @@ def test_migrations_match_the_models_and_go_both_ways(db_url, engine):
     upgrade(db_url)
     assert {"sweep", "config", "trial", "sweep_config", "sweep_trial"} <= set(
         inspect(make_engine(db_url)).get_table_names())
+
+
+def test_migration_0002_keeps_the_stored_trials_of_revision_0001_reusable(db_url, engine, sessions):
+    """A database of revision 0001 (hashes without the results version, CATV without
+    greedy_type) comes out of the migration hashing as expand hashes now: a sweep submitted
+    again finds all its finished trials."""
+    grid = {"epsilon": [0.0, 0.1]}
+    first = submit(sessions, grid=grid, seeds=2)
+    submit(sessions, algorithm="ac", grid={"alpha_w": [0.01, 0.1]}, seeds=2)
+    assert len(run_all(sessions)) == 8
+    downgrade(db_url, "0001")
+
+    def hash_of_revision_0001(c):
+        old = {k: v for k, v in c["params"].items() if k != "greedy_type"}
+        fields = {"env": c["env"], "algorithm": c["algorithm"], "params": old, "steps": c["steps"],
+                  "curve_points": c["curve_points"]}
+        return hashlib.sha256(json.dumps(fields, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+    with engine.connect() as conn:
+        rows = [dict(r._mapping) for r in conn.execute(text("SELECT * FROM config"))]
+    assert "results_version" not in rows[0]
+    for row in rows:
+        row["params"] = json.loads(row["params"]) if isinstance(row["params"], str) else row["params"]
+        assert "greedy_type" not in row["params"]
+        expanded = expand(SweepSpec(name="x", env=row["env"], algorithm=row["algorithm"], steps=row["steps"],
+                                    curve_points=row["curve_points"], params=row["params"], seeds=1), 10)[0][0]
+        assert row["hash"] == hash_of_revision_0001(expanded.__dict__)
+    upgrade(db_url)
+    again = submit(sessions, grid=grid, seeds=2)
+    submit(sessions, algorithm="ac", grid={"alpha_w": [0.01, 0.1]}, seeds=2)
+    assert run_all(sessions) == []
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=again) == queue.progress(session=session, sweep_id=first)
+
+
+def test_a_worker_runs_only_the_trials_of_its_results_version(sessions, monkeypatch):
+    submit(sessions, seeds=2)
+    monkeypatch.setattr(queue, "RESULTS_VERSION", core.RESULTS_VERSION + 1)
+    assert run_all(sessions) == []
+    monkeypatch.undo()
+    assert len(run_all(sessions)) == 2
 
 
 def test_sqlite_runs_in_wal_mode_with_foreign_keys(tmp_path):
