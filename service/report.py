@@ -244,10 +244,13 @@ COMPARISONS = [
      ["mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
     ("Cart pole: multilevel with a stable type-level critic (alpha_w_hat 1e-4) vs single-level",
      ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
+    ("Mountain car CATV: the greedy type of the thesis' code (always backward) vs the argmax",
+     ["mc-epsilon-thesis-greedy", "mc-epsilon"], ["epsilon"]),
 ]
 CURVES = [("cp-multilevel-vs-single", "cp-low-step-clipped", "cp-single"),
           ("cp-stable-multilevel-vs-single", "cp-low-step-stable-type-critic", "cp-single"),
-          ("mc-multilevel-vs-single", "mc-low-step-clipped", "mc-single")]
+          ("mc-multilevel-vs-single", "mc-low-step-clipped", "mc-single"),
+          ("mc-thesis-greedy-vs-single", "mc-epsilon-thesis-greedy", "mc-single")]
 
 
 def write_report(sweeps: dict[str, SweepData], out: Path, header: str) -> Path:

@@ -34,3 +34,19 @@ def test_spec_validates_and_expands_to_the_thesis_grid(sweep_id):
     fixed = {k: v for k, v in spec.params.items()}
     for c in configs:  # the fixed parameters hold in every configuration
         assert all(c.params[k] == v for k, v in fixed.items())
+
+
+@pytest.mark.parametrize("path", sorted((SPECS.parent / "extra").glob("*.json")), ids=lambda p: p.stem)
+def test_extra_spec_validates_and_expands(path):
+    spec = SweepSpec(**json.loads(path.read_text()))
+    configs, seeds = expand(spec, max_trials=10_000)
+    assert spec.name.startswith(f"{path.stem}: ") and configs and len(seeds) == 30
+
+
+def test_the_thesis_greedy_sweep_is_mc_epsilon_with_the_bug_only():
+    def load(path):
+        return SweepSpec(**json.loads(path.read_text()))
+
+    bug, thesis = load(SPECS.parent / "extra" / "mc-epsilon-thesis-greedy.json"), load(SPECS / "mc-epsilon.json")
+    assert bug.model_dump(exclude={"name", "params"}) == thesis.model_dump(exclude={"name", "params"})
+    assert bug.params == {**thesis.params, "greedy_type": "first"}
