@@ -43,10 +43,12 @@ def test_extra_spec_validates_and_expands(path):
     assert spec.name.startswith(f"{path.stem}: ") and configs and len(seeds) == 30
 
 
-def test_the_thesis_greedy_sweep_is_mc_epsilon_with_the_bug_only():
+@pytest.mark.parametrize("sweep_id", ["mc-epsilon", "mc-low-step-truncated"])
+def test_a_thesis_greedy_sweep_is_its_thesis_sweep_with_the_bug_only(sweep_id):
     def load(path):
         return SweepSpec(**json.loads(path.read_text()))
 
-    bug, thesis = load(SPECS.parent / "extra" / "mc-epsilon-thesis-greedy.json"), load(SPECS / "mc-epsilon.json")
+    bug = load(SPECS.parent / "extra" / f"{sweep_id}-thesis-greedy.json")
+    thesis = load(SPECS / f"{sweep_id}.json")
     assert bug.model_dump(exclude={"name", "params"}) == thesis.model_dump(exclude={"name", "params"})
     assert bug.params == {**thesis.params, "greedy_type": "first"}
