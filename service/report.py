@@ -255,9 +255,18 @@ CURVES = [("cp-multilevel-vs-single", "cp-low-step-clipped", "cp-single"),
           ("mc-thesis-greedy-vs-single", "mc-epsilon-thesis-greedy", "mc-single")]
 
 
+def compute_summary(sweeps: dict[str, SweepData]) -> str:
+    """The trials' own run times, summed once per trial: what the report cost, however
+    many invocations (a resumed run's wall time counts only its last one)."""
+    seconds = {t["trial_id"]: t["seconds"] or 0.0 for d in sweeps.values() for t in d.trials
+               if t["status"] == "done"}
+    return (f"{len(seconds):,} distinct trials; their run times sum to "
+            f"{sum(seconds.values()) / 3600:.2f} core-hours.")
+
+
 def write_report(sweeps: dict[str, SweepData], out: Path, header: str) -> Path:
     out.mkdir(parents=True, exist_ok=True)
-    parts = [f"# Reproduction of the thesis' experiments\n\n{header}\n"]
+    parts = [f"# Reproduction of the thesis' experiments\n\n{header} {compute_summary(sweeps)}\n"]
     for key, d in sweeps.items():
         fig = sensitivity_figure(d, out)
         name = d.spec["name"]

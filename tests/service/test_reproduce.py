@@ -32,6 +32,8 @@ def test_tiny_reproduction_writes_the_report(tmp_path, local_ray):
         assert picture.ndim == 3 and picture.shape[0] > 100 and picture.std() > 0  # a real picture
     assert "| lambda_w \\ lambda_theta | 0.9375 | 0.75 | 0 |" in text  # rows x columns, as the appendix
     assert "Goals reached" in text  # mountain car also as goals
+    trials = sqlite3.connect(out / "mlsweep.db").execute("SELECT count(*), sum(seconds) FROM trial").fetchone()
+    assert f"{trials[0]:,} distinct trials; their run times sum to {trials[1] / 3600:.2f} core-hours." in text
     assert re.search(r"Of 36 pairwise comparisons, \d+ are not significantly different", text)
     assert "multilevel (truncated, clipped) vs single-level" not in text  # needs the truncated sweep too
     # without it, mountain car's comparison is clipped against single-level alone
