@@ -246,8 +246,13 @@ COMPARISONS = [
      ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car CATV: the greedy type of the thesis' code (always backward) vs the argmax",
      ["mc-epsilon-thesis-greedy", "mc-epsilon"], ["epsilon"]),
+    ("Mountain car CATV, clipped: the greedy type of the thesis' code vs the argmax",
+     ["mc-low-step-clipped-thesis-greedy", "mc-low-step-clipped"], ["alpha_w", "alpha_theta"]),
     ("Mountain car CATV, truncated: the greedy type of the thesis' code vs the argmax",
      ["mc-low-step-truncated-thesis-greedy", "mc-low-step-truncated"], ["alpha_w", "alpha_theta"]),
+    ("Mountain car, the thesis' greedy type: multilevel (clipped, truncated) vs single-level (as fig. 4.17)",
+     ["mc-low-step-clipped-thesis-greedy", "mc-low-step-truncated-thesis-greedy", "mc-single"],
+     ["alpha_w", "alpha_theta"]),
 ]
 CURVES = [("cp-multilevel-vs-single", "cp-low-step-clipped", "cp-single"),
           ("cp-stable-multilevel-vs-single", "cp-low-step-stable-type-critic", "cp-single"),

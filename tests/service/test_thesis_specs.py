@@ -43,7 +43,7 @@ def test_extra_spec_validates_and_expands(path):
     assert spec.name.startswith(f"{path.stem}: ") and configs and len(seeds) == 30
 
 
-@pytest.mark.parametrize("sweep_id", ["mc-epsilon", "mc-low-step-truncated"])
+@pytest.mark.parametrize("sweep_id", ["mc-epsilon", "mc-low-step-clipped", "mc-low-step-truncated"])
 def test_a_thesis_greedy_sweep_is_its_thesis_sweep_with_the_bug_only(sweep_id):
     def load(path):
         return SweepSpec(**json.loads(path.read_text()))
