@@ -242,6 +242,8 @@ COMPARISONS = [
      ["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car: multilevel (clipped) vs single-level (thesis fig. 4.17, without the truncated sweep)",
      ["mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
+    ("Mountain car: double actor-critic (not run by the thesis) vs CATV (clipped) vs single-level",
+     ["mc-double-ac", "mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
     ("Cart pole: multilevel with a stable type-level critic (alpha_w_hat 1e-4) vs single-level",
      ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car CATV: the greedy type of the thesis' code (always backward) vs the argmax",
