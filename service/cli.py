@@ -126,11 +126,29 @@ def scaled(spec: dict[str, Any], seeds: int | None, steps_scale: float) -> dict[
     return out
 
 
+def spec_files(folders: list[Path]) -> dict[str, Path]:
+    """The spec files of the folders by id (file name without .json); an id in two folders
+    must be the same spec in both (specs/extra repeats a thesis sweep to compare with)."""
+    found: dict[str, Path] = {}
+    for folder in folders:
+        if not folder.is_dir():
+            raise ValueError(f"no folder of specs at {folder}")
+        for path in sorted(folder.glob("*.json")):
+            other = found.setdefault(path.stem, path)
+            if other != path and json.loads(other.read_text()) != json.loads(path.read_text()):
+                raise ValueError(f"sweep {path.stem} is in {other.parent} and in {folder}, differently")
+    return found
+
+
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from service.report import fetch, write_report
 
-    spec_dir = Path(args.specs)
-    known = sorted(p.stem for p in spec_dir.glob("*.json"))
+    try:
+        specs = spec_files([Path(d) for d in args.specs or [THESIS_SPECS]])
+    except ValueError as e:
+        print(f"mlsweep reproduce: {e}", file=sys.stderr)
+        return 2
+    known = sorted(specs)
     ids = args.ids or known
     unknown = [i for i in ids if i not in known]
     if unknown:
@@ -148,7 +166,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
             client = Client(http=stack.enter_context(embedded_service(f"sqlite:///{out / 'mlsweep.db'}")))
         submitted = {}
         for i in ids:
-            spec = scaled(json.loads((spec_dir / f"{i}.json").read_text()), args.seeds, args.steps_scale)
+            spec = scaled(json.loads(specs[i].read_text()), args.seeds, args.steps_scale)
             submitted[i] = client.submit(spec)["id"]
             print(f"{i}: sweep {submitted[i]}", file=sys.stderr)
         wait_for_sweeps(client, list(submitted.values()))
@@ -325,7 +343,8 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--steps-scale", type=float, default=1.0, help="scale every trial's steps")
     rep.add_argument("--url", help="a running service (default: an embedded one)")
     rep.add_argument("--out", required=True, help="the report's folder")
-    rep.add_argument("--specs", default=str(THESIS_SPECS), help="the folder of specs (default: specs/thesis)")
+    rep.add_argument("--specs", action="append",
+                     help="a folder of specs; repeat it for more (default: specs/thesis)")
     rep.set_defaults(fn=cmd_reproduce)
     return parser
 

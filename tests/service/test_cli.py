@@ -1,8 +1,10 @@
 """The command line's own behaviour, apart from the service it talks to."""
 
+import json
+
 import pytest
 
-from service.cli import Progress, _interruptible
+from service.cli import THESIS_SPECS, Progress, _interruptible, main, spec_files
 
 
 def counts(done: int, total: int = 4) -> dict[str, int]:
@@ -26,3 +28,18 @@ def test_ctrl_c_while_waiting_exits_130_with_the_hint(capsys):
         raise KeyboardInterrupt
     assert stop.value.code == 130
     assert capsys.readouterr().err.strip() == "mlsweep: interrupted; the same command resumes"
+
+
+def test_spec_folders_combine_and_an_id_in_two_must_be_the_same_spec(tmp_path, capsys):
+    both = spec_files([THESIS_SPECS, THESIS_SPECS.parent / "extra"])
+    assert both["mc-epsilon"].parent == THESIS_SPECS
+    assert both["mc-epsilon-thesis-greedy"].parent.name == "extra"
+    assert both["cp-single"].parent == THESIS_SPECS  # repeated in extra/, unchanged
+    changed = json.loads((THESIS_SPECS / "mc-trace.json").read_text()) | {"steps": 10}
+    (tmp_path / "mc-trace.json").write_text(json.dumps(changed))
+    with pytest.raises(ValueError, match="sweep mc-trace is in .* and in .*, differently"):
+        spec_files([THESIS_SPECS, tmp_path])
+    assert main(["reproduce", "--specs", str(THESIS_SPECS), "--specs", str(tmp_path), "--out", str(tmp_path)]) == 2
+    assert "differently" in capsys.readouterr().err
+    assert main(["reproduce", "--specs", str(tmp_path / "nowhere"), "--out", str(tmp_path)]) == 2
+    assert "no folder of specs at" in capsys.readouterr().err
