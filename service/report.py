@@ -244,6 +244,8 @@ COMPARISONS = [
      ["mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car: double actor-critic (not run by the thesis) vs CATV (clipped) vs single-level",
      ["mc-double-ac", "mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
+    ("Mountain car, every start at -0.5 (as the thesis' code): multilevel (clipped) vs single-level",
+     ["mc-low-step-clipped-fixed-start", "mc-single-fixed-start"], ["alpha_w", "alpha_theta"]),
     ("Cart pole: multilevel with a stable type-level critic (alpha_w_hat 1e-4) vs single-level",
      ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
     ("Mountain car CATV: the greedy type of the thesis' code (always backward) vs the argmax",
@@ -259,7 +261,8 @@ COMPARISONS = [
 CURVES = [("cp-multilevel-vs-single", "cp-low-step-clipped", "cp-single"),
           ("cp-stable-multilevel-vs-single", "cp-low-step-stable-type-critic", "cp-single"),
           ("mc-multilevel-vs-single", "mc-low-step-clipped", "mc-single"),
-          ("mc-thesis-greedy-vs-single", "mc-epsilon-thesis-greedy", "mc-single")]
+          ("mc-thesis-greedy-vs-single", "mc-epsilon-thesis-greedy", "mc-single"),
+          ("mc-fixed-start-multilevel-vs-single", "mc-low-step-clipped-fixed-start", "mc-single-fixed-start")]
 
 
 def compute_summary(sweeps: dict[str, SweepData]) -> str:

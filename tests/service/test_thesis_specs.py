@@ -43,12 +43,24 @@ def test_extra_spec_validates_and_expands(path):
     assert spec.name.startswith(f"{path.stem}: ") and configs and len(seeds) == 30
 
 
-@pytest.mark.parametrize("sweep_id", ["mc-epsilon", "mc-low-step-clipped", "mc-low-step-truncated"])
-def test_a_thesis_greedy_sweep_is_its_thesis_sweep_with_the_bug_only(sweep_id):
+GREEDY = {"greedy_type": "first"}
+FIXED_START = {"start_low": -0.5, "start_high": -0.5}
+# specs/extra/<id>: (its thesis sweep, the parameters it changes)
+VARIANTS = {
+    "mc-epsilon-thesis-greedy": ("mc-epsilon", GREEDY),
+    "mc-low-step-clipped-thesis-greedy": ("mc-low-step-clipped", GREEDY),
+    "mc-low-step-truncated-thesis-greedy": ("mc-low-step-truncated", GREEDY),
+    "mc-low-step-clipped-fixed-start": ("mc-low-step-clipped", FIXED_START),
+    "mc-single-fixed-start": ("mc-single", FIXED_START),
+}
+
+
+@pytest.mark.parametrize("sweep_id", sorted(VARIANTS))
+def test_a_variant_is_its_thesis_sweep_with_only_the_named_parameters_changed(sweep_id):
     def load(path):
         return SweepSpec(**json.loads(path.read_text()))
 
-    bug = load(SPECS.parent / "extra" / f"{sweep_id}-thesis-greedy.json")
-    thesis = load(SPECS / f"{sweep_id}.json")
-    assert bug.model_dump(exclude={"name", "params"}) == thesis.model_dump(exclude={"name", "params"})
-    assert bug.params == {**thesis.params, "greedy_type": "first"}
+    base_id, changed = VARIANTS[sweep_id]
+    variant, thesis = load(SPECS.parent / "extra" / f"{sweep_id}.json"), load(SPECS / f"{base_id}.json")
+    assert variant.model_dump(exclude={"name", "params"}) == thesis.model_dump(exclude={"name", "params"})
+    assert variant.params == {**thesis.params, **changed}
