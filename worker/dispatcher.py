@@ -9,6 +9,7 @@ and its trials go back to pending when their lease ends (``requeue_expired``).
 
 import logging
 import os
+import signal
 import socket
 import threading
 import time
@@ -39,10 +40,15 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> None:
         return
     address = address or os.environ.get("RAY_ADDRESS") or None
     kwargs: dict = {"include_dashboard": False, "log_to_driver": False, "configure_logging": False}
+    # ray.init (in the main thread) replaces the SIGTERM handler with an abrupt exit; keep
+    # the process's own (uvicorn's graceful shutdown in `mlsweep serve`)
+    sigterm = signal.getsignal(signal.SIGTERM) if threading.current_thread() is threading.main_thread() else None
     if address:
         ray.init(address=address, **kwargs)
     else:  # a new local instance, even where `ray start` left a cluster behind on this machine
         ray.init(address="local", num_cpus=num_cpus, **kwargs)
+    if sigterm is not None:
+        signal.signal(signal.SIGTERM, sigterm)
 
 
 @dataclass

@@ -1,5 +1,6 @@
 """The whole path over HTTP with real Ray and a real database: submit, run, query."""
 
+import contextlib
 import os
 import signal
 import socket
@@ -106,10 +107,10 @@ def free_port():
         return s.getsockname()[1]
 
 
-def start_service(db_url, port, extra=()):
+def start_service(db_url, port, extra=(), stderr=subprocess.DEVNULL):
     env = {**os.environ, "MLSWEEP_DB": db_url, "MLSWEEP_LEASE_SECONDS": "20"}
     proc = subprocess.Popen([sys.executable, "-m", "service.cli", "serve", "--port", str(port), *extra], env=env,
-                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=stderr, text=True)
     url = f"http://127.0.0.1:{port}"
     for _ in range(120):
         try:
@@ -125,6 +126,21 @@ def start_service(db_url, port, extra=()):
 def kill_group(proc):
     os.killpg(proc.pid, signal.SIGKILL)  # the service and the Ray it embedded, as in a crash
     proc.wait()
+
+
+def test_sigterm_stops_the_service_gracefully(tmp_path):
+    """What systemd or `docker stop` sends: uvicorn's graceful shutdown (the dispatcher
+    stopped), then uvicorn re-raises the signal, so the process ends by SIGTERM -- not
+    through the abrupt exit that ray.init installs for it (a traceback and exit 15)."""
+    proc, _ = start_service(f"sqlite:///{tmp_path / 'term.db'}", free_port(), stderr=subprocess.PIPE)
+    try:
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)  # whatever of the embedded Ray is left
+    assert proc.returncode in (0, -signal.SIGTERM), err
+    assert "Traceback" not in err and "SIGTERM received" not in err, err
 
 
 @pytest.mark.slow
