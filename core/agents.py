@@ -222,9 +222,10 @@ def run_agent(
             target = v_next[d]
             delta_hat = reward - r_bar + v_next[n] - v_now[n]
         else:
-            target = v_next[0]
-            for i in range(1, 1 if greedy_first else n):
-                target = max(target, v_next[i])
+            target = v_next[0]  # the greedy type's value at s'
+            if not greedy_first:
+                for i in range(1, n):
+                    target = max(target, v_next[i])
             delta_hat = 0.0
         delta = reward - r_bar + target - v_now[d]
         r_bar += alpha_r * delta
