@@ -29,7 +29,7 @@ from core.policy import (
     sample_action,
     sampling_variance,
 )
-from core.tiles import tile_indices_into
+from core.tiles import changed_positions, tile_cells, tile_indices_into
 from core.traces import (
     COMMIT_EVERY,
     add_pending,
@@ -122,7 +122,7 @@ def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon, greedy_first,
     low, high, width, tiles, offsets,
-    ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
+    ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
     c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
     a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, a_done,
     steps, curve_points, agent_rng, env_rng, record,
@@ -161,8 +161,10 @@ def run_agent(
 
     n_active = ring_idx.shape[1]
     idx = np.empty(n_active, dtype=np.int32)  # the current state's active features
-    idx_next = np.empty(n_active, dtype=np.int32)
-    cell = np.empty((low.shape[0], offsets), dtype=np.int64)
+    cell = np.empty((low.shape[0], offsets), dtype=np.int64)  # and its cells (core.tiles)
+    cell_next = np.empty_like(cell)
+    moved = np.empty_like(cell)
+    n_moved = np.empty(low.shape[0], dtype=np.int64)
     state = env_reset(env, env_rng, env_params)
     tile_indices_into(state, low, high, width, tiles, offsets, idx, cell)
     for p in range(n_active):
@@ -202,15 +204,16 @@ def run_agent(
         if terminal:
             events += 1
             nxt = env_reset(env, env_rng, env_params)
-        tile_indices_into(nxt, low, high, width, tiles, offsets, idx_next, cell)
-        m = move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
-                    t, idx, idx_next)
+        tile_cells(nxt, low, high, width, tiles, offsets, cell_next)
+        m = changed_positions(cell, cell_next, tiles, offsets, idx, changed, old, moved, n_moved)
+        move_to(ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
+                t, idx, m)
         if 2 * m > n_active:  # a reset: summing afresh is cheaper
-            committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)
-            committed_values(a_w, a_cw, sizes, idx_next, a_comm_next)
+            committed_values(c_w, c_cw, sizes, idx, c_comm_next)
+            committed_values(a_w, a_cw, sizes, idx, a_comm_next)
         else:
-            moved_committed_values(c_w, c_cw, sizes, changed, m, idx, idx_next, c_comm, c_comm_next)
-            moved_committed_values(a_w, a_cw, sizes, changed, m, idx, idx_next, a_comm, a_comm_next)
+            moved_committed_values(c_w, c_cw, sizes, changed, m, old, idx, c_comm, c_comm_next)
+            moved_committed_values(a_w, a_cw, sizes, changed, m, old, idx, a_comm, a_comm_next)
         for k in range(n_c):
             v_next[k] = c_comm_next[k]
         add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_next)
@@ -261,15 +264,15 @@ def run_agent(
                          ev_pos, ev_old, ev_new, ev_start, t - len_c + 1)
             commit_group(a_w, a_cw, sizes, a_ring_g, a_ring_c, a_done, ring_idx,
                          ev_pos, ev_old, ev_new, ev_start, t - len_a + 1)
-            committed_values(c_w, c_cw, sizes, idx_next, c_comm_next)
-            committed_values(a_w, a_cw, sizes, idx_next, a_comm_next)
+            committed_values(c_w, c_cw, sizes, idx, c_comm_next)
+            committed_values(a_w, a_cw, sizes, idx, a_comm_next)
 
         total += reward
         while next_point < curve_points and (next_point + 1) * steps // curve_points == t + 1:
             curve[next_point] = total / (t + 1)
             next_point += 1
         state = nxt
-        idx, idx_next = idx_next, idx
+        cell, cell_next = cell_next, cell
         c_comm, c_comm_next = c_comm_next, c_comm
         a_comm, a_comm_next = a_comm_next, a_comm
     return total, events, curve

@@ -90,30 +90,73 @@ def tile_indices(state, low, high, width, tiles, k, out):
 
 @njit(cache=True)
 def tile_indices_into(state, low, high, width, tiles, k, out, cell):
-    """``tile_indices`` with the scratch array ``cell`` (int64[d, k]) given: no allocation."""
-    d = state.shape[0]
-    for i in range(d):
+    """``tile_indices`` with the scratch array ``cell`` (int64[d, k]) given."""
+    tile_cells(state, low, high, width, tiles, k, cell)
+    # every position changes from "no cell" (-1) to the state's own
+    n = out.shape[0]
+    out[0] = 0
+    changed_positions(np.full_like(cell, -1), cell, tiles, k, out, np.empty(n, dtype=np.int64),
+                      np.empty(n, dtype=out.dtype), np.empty_like(cell), np.empty(cell.shape[0], dtype=np.int64))
+
+
+@njit(cache=True)
+def tile_cells(state, low, high, width, tiles, k, cell):
+    """cell[i, o] = the cell of variable ``i`` in its tilings at offset ``o``."""
+    for i in range(state.shape[0]):
         x = min(max(state[i], low[i]), high[i])
         scaled = (x - low[i]) / width[i]
         for o in range(k):
             c = int(math.floor(scaled + o / k))
             cell[i, o] = min(max(c, 0), tiles[i])
-    out[0] = 0
+
+
+@njit(cache=True)
+def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_moved):
+    """Move ``idx`` (the active features of the state with cells ``cell``) to the state
+    with cells ``cell_new``; returns m, with the changed positions, ascending, in
+    ``changed[:m]`` and their previous features in ``old[:m]``.
+
+    A pair tiling changes exactly where one of its two cells does, so the work grows
+    with the changed cells and positions, not with the active count.  ``moved``
+    (int64[d, k]) and ``n_moved`` (int64[d]) are scratch: each variable's changed offsets."""
+    d = cell.shape[0]
+    m = 0
     pos = 1
     base = 1
     for i in range(d):
         n = tiles[i] + 1
+        n_moved[i] = 0
         for o in range(k):
-            out[pos] = base + o * n + cell[i, o]
-            pos += 1
+            if cell_new[i, o] != cell[i, o]:
+                moved[i, n_moved[i]] = o
+                n_moved[i] += 1
+                changed[m] = pos + o
+                old[m] = idx[pos + o]
+                idx[pos + o] = base + o * n + cell_new[i, o]
+                m += 1
+        pos += k
         base += k * n
+    if m == 0:
+        return 0
     for i in range(d):
         for j in range(i + 1, d):
             nj = tiles[j] + 1
             block = (tiles[i] + 1) * nj
             for oi in range(k):
-                row = base + oi * k * block + cell[i, oi] * nj
-                for oj in range(k):
-                    out[pos + oj] = row + oj * block + cell[j, oj]
+                row = base + oi * k * block + cell_new[i, oi] * nj
+                if cell_new[i, oi] != cell[i, oi]:  # every tiling of this row
+                    for oj in range(k):
+                        changed[m] = pos + oj
+                        old[m] = idx[pos + oj]
+                        idx[pos + oj] = row + oj * block + cell_new[j, oj]
+                        m += 1
+                else:
+                    for q in range(n_moved[j]):
+                        oj = moved[j, q]
+                        changed[m] = pos + oj
+                        old[m] = idx[pos + oj]
+                        idx[pos + oj] = row + oj * block + cell_new[j, oj]
+                        m += 1
                 pos += k
             base += k * k * block
+    return m

@@ -61,6 +61,7 @@ class History(NamedTuple):
     var_count: np.ndarray  # int64[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
     changed: np.ndarray  # int64[n_active]: the positions whose tile changed at the last move
+    old: np.ndarray  # int32[n_active]: their features before it
     # the log of tile changes, event e at e % cap: position, old feature, new feature
     ev_pos: np.ndarray  # int32[cap]
     ev_old: np.ndarray  # int32[cap]
@@ -85,6 +86,7 @@ def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) ->
     return History(np.zeros((ring, n_active), dtype=np.int32), np.zeros((3, ring), dtype=np.int64),
                    np.zeros((n_vars, ring), dtype=np.int64),
                    sizes.astype(np.int64), np.zeros(n_active, dtype=np.int64),
+                   np.zeros(n_active, dtype=np.int32),
                    np.zeros(cap, dtype=np.int32), np.zeros(cap, dtype=np.int32),
                    np.zeros(cap, dtype=np.int32), np.zeros(ring, dtype=np.int64),
                    np.zeros(1, dtype=np.int64))
@@ -126,8 +128,9 @@ def committed_values(w, cw, sizes, idx, out):
 
 
 @njit(cache=True)
-def moved_committed_values(w, cw, sizes, changed, m, idx_old, idx_new, values, out):
-    """out = committed values at the new state, from ``values`` at the old one (w unchanged)."""
+def moved_committed_values(w, cw, sizes, changed, m, old, idx, values, out):
+    """out = committed values at the new state (features ``idx``), from ``values`` at the
+    old one, whose features differ at the positions ``changed[:m]`` (w unchanged)."""
     n_k = w.shape[1]
     n01 = sizes[0] + sizes[1]
     for k in range(n_k):
@@ -136,10 +139,10 @@ def moved_committed_values(w, cw, sizes, changed, m, idx_old, idx_new, values, o
     for q in range(m):
         p = changed[q]
         cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
-        new = idx_new[p]
-        old = idx_old[p]
+        new = idx[p]
+        was = old[q]
         for k in range(n_k):
-            out[k] += cw[k, cls] * (w[new, k] - w[old, k])
+            out[k] += cw[k, cls] * (w[new, k] - w[was, k])
 
 
 @njit(cache=True)
@@ -162,10 +165,11 @@ def add_pending(ring_g, ring_c, cw2, count, first, last, out):
 
 
 @njit(cache=True)
-def move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, ev_start, ev_count,
-            t, idx_now, idx_new):
-    """Store the state of step t+1, log its tile changes and make every stored state's
-    match counts refer to it.  Returns the number of changed positions (in ``changed``).
+def move_to(ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
+            t, idx, m):
+    """Store the state of step t+1 (active features ``idx``, reached by changing the m
+    positions ``changed[:m]`` from the features ``old[:m]``), log its tile changes and
+    make every stored state's match counts refer to it.
 
     A pair tiling matches where both its variables' tiles match, so the pair count is
     sum_{i<j} m_i m_j over the per-variable counts m_i: only the changed single
@@ -174,17 +178,14 @@ def move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, 
     cap = ev_pos.shape[0]
     e = ev_count[0]
     ev_start[t % ring] = e
-    m = 0
-    for p in range(n_active):
-        if idx_now[p] != idx_new[p]:
-            changed[m] = p
-            m += 1
-            slot = e % cap
-            ev_pos[slot] = p
-            ev_old[slot] = idx_now[p]
-            ev_new[slot] = idx_new[p]
-            e += 1
-    ev_count[0] = e
+    slot = e % cap
+    for q in range(m):
+        p = changed[q]
+        ev_pos[slot] = p
+        ev_old[slot] = old[q]
+        ev_new[slot] = idx[p]
+        slot = slot + 1 if slot + 1 < cap else 0
+    ev_count[0] = e + m
     n_vars = var_count.shape[0]
     k = sizes[1] // n_vars
     n01 = sizes[0] + sizes[1]
@@ -192,13 +193,13 @@ def move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, 
         p = changed[q]
         if p >= n01:  # ascending: the singles come first
             break
-        old = idx_now[p]
-        new = idx_new[p]
+        was = old[q]
+        new = idx[p]
         row = (p - sizes[0]) // k
         # over all columns at once: a stale column's counts are reset before use
         for slot in range(ring):
             f = ring_idx[slot, p]
-            var_count[row, slot] += (1 if f == new else 0) - (1 if f == old else 0)
+            var_count[row, slot] += (1 if f == new else 0) - (1 if f == was else 0)
     if m > 0:
         for slot in range(ring):
             singles = 0
@@ -211,10 +212,9 @@ def move_to(ring_idx, count, var_count, sizes, changed, ev_pos, ev_old, ev_new, 
             count[2, slot] = (singles * singles - squares) // 2
     nxt = (t + 1) % ring
     for p in range(n_active):
-        ring_idx[nxt, p] = idx_new[p]
+        ring_idx[nxt, p] = idx[p]
     # the new state matches itself everywhere (it is the current state from now on)
     start_column(count, var_count, sizes, nxt)
-    return m
 
 
 @njit(cache=True)
@@ -275,8 +275,8 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, e
             if live[k]:
                 running[k] += ring_c[s, k] * ring_g[s, k]
         s_next = s + 1 if s + 1 < ring else 0
-        for e in range(ev_start[s], ev_start[s_next]):
-            slot = e % cap
+        slot = ev_start[s] % cap
+        for _ in range(ev_start[s], ev_start[s_next]):
             p = ev_pos[slot]
             cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
             old = ev_old[slot]
@@ -286,6 +286,7 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, e
                     add = running[k] * cw[k, cls]
                     w[old, k] += add
                     w[new, k] -= add
+            slot = slot + 1 if slot + 1 < cap else 0
         s = s_next
     for k in range(n_k):
         if live[k]:

@@ -6,7 +6,7 @@ import pytest
 
 from core import envs
 from core.params import resolve_params
-from core.tiles import make_tile_coder, tile_indices
+from core.tiles import changed_positions, make_tile_coder, tile_cells, tile_indices
 from tests.reference.tiles import reference_tiles
 
 N_PAIRS = 10_000
@@ -108,3 +108,32 @@ def test_tile_indices_equal_plain_python(env, overrides):
         assert np.allclose(coder.weights, weights, rtol=1e-15, atol=0)
         assert n_features == coder.n_features
         assert out.max() < coder.n_features
+
+
+@pytest.mark.parametrize("env", ["cartpole", "mountaincar"])
+def test_changed_positions_move_the_indices_to_the_new_state(env):
+    """Small moves (a few cells change), large ones and none, against the plain tile coder."""
+    r = resolve_params(env, "ac")
+    coder = make_tile_coder(env, r)
+    variables = list(zip(coder.low, coder.high, coder.tiles, strict=True))
+    d, k = len(coder.low), coder.offsets
+    rng = np.random.default_rng(4)
+    cell, cell_new = np.empty((d, k), dtype=np.int64), np.empty((d, k), dtype=np.int64)
+    changed, old = np.empty(coder.n_active, dtype=np.int64), np.empty(coder.n_active, dtype=np.int32)
+    moved, n_moved = np.empty((d, k), dtype=np.int64), np.empty(d, dtype=np.int64)
+    sizes = []
+    for _ in range(300):
+        state = rng.uniform(coder.low * 1.1, coder.high * 1.1)
+        scale = rng.choice([0.0, 0.01, 0.1, 1.0])
+        state_new = state + scale * rng.standard_normal(d) * coder.width
+        before, _, _ = reference_tiles(state, variables, k, r["tile_weight_exponent"])
+        after, _, _ = reference_tiles(state_new, variables, k, r["tile_weight_exponent"])
+        tile_cells(state, coder.low, coder.high, coder.width, coder.tiles, k, cell)
+        tile_cells(state_new, coder.low, coder.high, coder.width, coder.tiles, k, cell_new)
+        idx = np.array(before, dtype=np.int32)
+        m = changed_positions(cell, cell_new, coder.tiles, k, idx, changed, old, moved, n_moved)
+        assert np.array_equal(idx, after)
+        assert np.array_equal(changed[:m], np.flatnonzero(np.asarray(before) != np.asarray(after)))
+        assert np.array_equal(old[:m], np.asarray(before)[changed[:m]])
+        sizes.append(m)
+    assert 0 in sizes and max(sizes) > coder.n_active // 2 and len(set(sizes)) > 20
