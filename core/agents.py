@@ -39,6 +39,7 @@ from core.traces import (
     moved_committed_values,
     start_column,
     step_group,
+    store_state,
 )
 
 CATV = 0
@@ -122,7 +123,7 @@ def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon, greedy_first,
     low, high, width, tiles, offsets,
-    ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
+    ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
     c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
     a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, a_done,
     steps, curve_points, agent_rng, env_rng, record,
@@ -167,8 +168,7 @@ def run_agent(
     n_moved = np.empty(low.shape[0], dtype=np.int64)
     state = env_reset(env, env_rng, env_params)
     tile_indices_into(state, low, high, width, tiles, offsets, idx, cell)
-    for p in range(n_active):
-        ring_idx[0, p] = idx[p]
+    store_state(ring_idx, ring_single, sizes, 0, idx)
     start_column(count, var_count, sizes, 0)
     committed_values(c_w, c_cw, sizes, idx, c_comm)
     committed_values(a_w, a_cw, sizes, idx, a_comm)
@@ -206,7 +206,7 @@ def run_agent(
             nxt = env_reset(env, env_rng, env_params)
         tile_cells(nxt, low, high, width, tiles, offsets, cell_next)
         m = changed_positions(cell, cell_next, tiles, offsets, idx, changed, old, moved, n_moved)
-        move_to(ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
+        move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
                 t, idx, m)
         if 2 * m > n_active:  # a reset: summing afresh is cheaper
             committed_values(c_w, c_cw, sizes, idx, c_comm_next)

@@ -57,6 +57,9 @@ def trace_length(lam: float, threshold: float) -> int:
 class History(NamedTuple):
     # int32[ring, n_active]: active features of the state of step j in row j % ring
     ring_idx: np.ndarray
+    # int32[n_singles, ring]: the single positions' features again, position-major, so
+    # that a changed single is looked up in all stored states in one contiguous run
+    ring_single: np.ndarray
     count: np.ndarray  # int64[3, ring]: per class, tilings where that state shares the current tile
     var_count: np.ndarray  # int64[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
@@ -83,7 +86,8 @@ class Group(NamedTuple):
 def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) -> History:
     ring = longest + COMMIT_EVERY + 1
     cap = ring * n_active  # every position may change at every step (a reset)
-    return History(np.zeros((ring, n_active), dtype=np.int32), np.zeros((3, ring), dtype=np.int64),
+    return History(np.zeros((ring, n_active), dtype=np.int32), np.zeros((sizes[1], ring), dtype=np.int32),
+                   np.zeros((3, ring), dtype=np.int64),
                    np.zeros((n_vars, ring), dtype=np.int64),
                    sizes.astype(np.int64), np.zeros(n_active, dtype=np.int64),
                    np.zeros(n_active, dtype=np.int32),
@@ -165,7 +169,7 @@ def add_pending(ring_g, ring_c, cw2, count, first, last, out):
 
 
 @njit(cache=True)
-def move_to(ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
+def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
             t, idx, m):
     """Store the state of step t+1 (active features ``idx``, reached by changing the m
     positions ``changed[:m]`` from the features ``old[:m]``), log its tile changes and
@@ -197,8 +201,9 @@ def move_to(ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_
         new = idx[p]
         row = (p - sizes[0]) // k
         # over all columns at once: a stale column's counts are reset before use
+        stored = ring_single[p - sizes[0]]
         for slot in range(ring):
-            f = ring_idx[slot, p]
+            f = stored[slot]
             var_count[row, slot] += (1 if f == new else 0) - (1 if f == was else 0)
     if m > 0:
         for slot in range(ring):
@@ -211,10 +216,18 @@ def move_to(ring_idx, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_
             count[1, slot] = singles
             count[2, slot] = (singles * singles - squares) // 2
     nxt = (t + 1) % ring
-    for p in range(n_active):
-        ring_idx[nxt, p] = idx[p]
+    store_state(ring_idx, ring_single, sizes, nxt, idx)
     # the new state matches itself everywhere (it is the current state from now on)
     start_column(count, var_count, sizes, nxt)
+
+
+@njit(cache=True)
+def store_state(ring_idx, ring_single, sizes, slot, idx):
+    """Keep the active features ``idx`` as the stored state of column ``slot``."""
+    for p in range(idx.shape[0]):
+        ring_idx[slot, p] = idx[p]
+    for q in range(ring_single.shape[0]):
+        ring_single[q, slot] = idx[sizes[0] + q]
 
 
 @njit(cache=True)
