@@ -282,11 +282,19 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, e
             live[k] = live[k] or ring_g[s, k] != 0.0
         s = s + 1 if s + 1 < ring else 0
     running = np.zeros(n_k)
+    writing = np.empty(n_k, dtype=np.int64)  # the learners with a nonzero running sum
+    adds = np.empty((n_k, 3))  # and what they add, per class
     s = first % ring
     for _ in range(first, upto):
+        n_w = 0
         for k in range(n_k):
             if live[k]:
                 running[k] += ring_c[s, k] * ring_g[s, k]
+                if running[k] != 0.0:
+                    writing[n_w] = k
+                    for cls in range(3):
+                        adds[n_w, cls] = running[k] * cw[k, cls]
+                    n_w += 1
         s_next = s + 1 if s + 1 < ring else 0
         slot = ev_start[s] % cap
         for _ in range(ev_start[s], ev_start[s_next]):
@@ -294,11 +302,10 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, e
             cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
             old = ev_old[slot]
             new = ev_new[slot]
-            for k in range(n_k):
-                if live[k] and running[k] != 0.0:
-                    add = running[k] * cw[k, cls]
-                    w[old, k] += add
-                    w[new, k] -= add
+            for i in range(n_w):
+                k = writing[i]
+                w[old, k] += adds[i, cls]
+                w[new, k] -= adds[i, cls]
             slot = slot + 1 if slot + 1 < cap else 0
         s = s_next
     for k in range(n_k):
