@@ -57,7 +57,8 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
     try:
         time.sleep(3)
         second = ray_node(f"--address={address}")
-        deadline = time.monotonic() + 90
+        # generous: Ray's first start in a new virtual environment compiles its bytecode
+        deadline = time.monotonic() + 240
         while alive_nodes(address) < 2:
             assert time.monotonic() < deadline, "the second node did not join"
             time.sleep(1)
@@ -87,7 +88,9 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
             return httpx.get(f"{url}/sweeps/{sid}/trials", timeout=10).json()["trials"]
 
         # run until both nodes have finished trials, then stop the second one
+        deadline = time.monotonic() + 300
         while len({t["node_id"] for t in trials() if t["status"] == "done"}) < 2:
+            assert time.monotonic() < deadline, "trials did not run on both nodes"
             time.sleep(0.2)
         stop(second)
         second = None
