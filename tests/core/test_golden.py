@@ -27,6 +27,16 @@ CASES = [
      -19997.0, 3, "feca333349ed8979"),
     ("mountaincar", "double_ac", {"truncated": True, "type_features": "weighted"}, 20000, -20000.0, 0,
      "73f7d4faac94e8be"),
+    # types that switch often (thousands of times), with the actor steps that do not need
+    # an unchosen type's preferences (lambda_theta 0, or no variance scaling)
+    ("mountaincar", "catv", {"n_types": 3, "epsilon": 0.2, "lambda_theta": 0, "alpha_theta": 0.1, "alpha_w": 0.05},
+     20000, -20000.0, 0, "4026fdc12897dee4"),
+    ("mountaincar", "double_ac", {"lambda_theta": 0, "alpha_theta_hat": 0.05}, 20000, -19997.0, 3,
+     "5fbe056be6bb45d0"),
+    ("cartpole", "catv", {"n_types": 3, "epsilon": 0.3, "actor_step_scaling": "none"}, 3000, -81.0, 81,
+     "eefce34f489b16f5"),
+    ("cartpole", "double_ac", {"n_types": 3, "actor_step_scaling": "none", "alpha_theta_hat": 0.05}, 3000, -94.0, 94,
+     "405ed4a95be2b4e2"),
 ]
 
 
