@@ -246,8 +246,9 @@ def wait_for_sweeps(client: Client, sweep_ids: list[int]) -> list[dict[str, Any]
 def _bar(p: dict[str, int], width: int = 30) -> str:
     finished = p["done"] + p["failed"] + p["cancelled"]
     filled = int(width * finished / max(1, p["total"]))
+    other = f", {p['pending_other_version']} of another results version" if p.get("pending_other_version") else ""
     return (f"[{'#' * filled}{'.' * (width - filled)}] {finished}/{p['total']} "
-            f"(running {p['running']}, failed {p['failed']})")
+            f"(running {p['running']}, failed {p['failed']}{other})")
 
 
 def cmd_submit(args: argparse.Namespace) -> int:
@@ -265,6 +266,10 @@ def cmd_submit(args: argparse.Namespace) -> int:
 def cmd_status(args: argparse.Namespace) -> int:
     sweep = Client(args.url).sweep(args.id)
     print(f"sweep {sweep['id']} {sweep['name']!r}: {sweep['status']}  {_bar(sweep['progress'])}")
+    if sweep["progress"].get("pending_other_version"):
+        print(f"{sweep['progress']['pending_other_version']} pending trials are of another version of mlsweep's"
+              " results (core.RESULTS_VERSION) than the service's, whose workers do not run them: run a worker"
+              " of their version, or submit the spec again to run them with this one")
     return 0
 
 

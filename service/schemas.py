@@ -2,7 +2,7 @@
 
 from typing import Any
 
-from pydantic import BaseModel
+from pydantic import BaseModel, Field
 
 
 class Created(BaseModel):
@@ -18,6 +18,9 @@ class Progress(BaseModel):
     done: int
     failed: int
     cancelled: int
+    pending_other_version: int = Field(
+        0, description="pending trials of another core.RESULTS_VERSION than the service's, which its "
+        "workers do not run (submitted before an upgrade, say)")
 
 
 class SweepOut(BaseModel):

@@ -176,12 +176,18 @@ def cancel_sweep(*, session: Session, sweep_id: int) -> int:
 
 
 def progress(*, session: Session, sweep_id: int) -> dict[str, int]:
-    """Trials of a sweep by status, and the total."""
+    """Trials of a sweep by status, the total, and the pending ones that this version's
+    workers do not claim (of another ``RESULTS_VERSION``: submitted before an upgrade, say)."""
     counts = dict(session.execute(
         select(Trial.status, func.count()).join(SweepTrial, SweepTrial.trial_id == Trial.id)
         .where(SweepTrial.sweep_id == sweep_id).group_by(Trial.status)).tuples().all())
     out = {s.value: int(counts.get(s.value, 0)) for s in TrialStatus}
     out["total"] = sum(out.values())
+    out["pending_other_version"] = 0 if not out["pending"] else int(session.execute(
+        select(func.count()).select_from(Trial).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+        .join(Config, Config.id == Trial.config_id)
+        .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.pending,
+               Config.results_version != RESULTS_VERSION)).scalar_one())
     return out
 
 

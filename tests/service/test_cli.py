@@ -43,3 +43,16 @@ def test_spec_folders_combine_and_an_id_in_two_must_be_the_same_spec(tmp_path, c
     assert "differently" in capsys.readouterr().err
     assert main(["reproduce", "--specs", str(tmp_path / "nowhere"), "--out", str(tmp_path)]) == 2
     assert "no folder of specs at" in capsys.readouterr().err
+
+
+def test_status_says_when_pending_trials_are_of_another_results_version(capsys, monkeypatch):
+    sweep = {"id": 3, "name": "x", "status": "running",
+             "progress": counts(1) | {"pending_other_version": 3}}
+    monkeypatch.setattr("service.cli.Client.sweep", lambda self, sweep_id: sweep)
+    assert main(["status", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "1/4 (running 0, failed 0, 3 of another results version)" in out
+    assert "3 pending trials are of another version" in out and "submit the spec again" in out
+    sweep["progress"]["pending_other_version"] = 0
+    assert main(["status", "3"]) == 0
+    assert "another" not in capsys.readouterr().out

@@ -102,6 +102,20 @@ def test_a_worker_runs_only_the_trials_of_its_results_version(sessions, monkeypa
     assert len(run_all(sessions)) == 2
 
 
+def test_progress_counts_the_pending_trials_of_another_results_version(sessions, monkeypatch):
+    sid = submit(sessions, seeds=3, grid={"epsilon": [0.0, 0.1]})
+    assert len(run_all(sessions, batch=2)) == 6
+    sid2 = submit(sessions, seeds=5, grid={"epsilon": [0.0, 0.1]})  # 4 more trials, pending
+    monkeypatch.setattr(queue, "RESULTS_VERSION", core.RESULTS_VERSION + 1)  # an upgraded service
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=sid)["pending_other_version"] == 0  # all done
+        p = queue.progress(session=session, sweep_id=sid2)
+    assert (p["pending"], p["done"], p["pending_other_version"]) == (4, 6, 4)
+    monkeypatch.undo()
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=sid2)["pending_other_version"] == 0
+
+
 def test_sqlite_runs_in_wal_mode_with_foreign_keys(tmp_path):
     url = f"sqlite:///{tmp_path / 'x.db'}"
     upgrade(url)
@@ -115,7 +129,8 @@ def test_enqueue_expands_the_grid(sessions):
     sid = submit(sessions, grid={"epsilon": [0.0, 0.1], "alpha_r": [0.01, 0.05, 0.1]}, seeds=4)
     with session_scope(sessions) as session:
         p = queue.progress(session=session, sweep_id=sid)
-        assert p == {"pending": 24, "running": 0, "done": 0, "failed": 0, "cancelled": 0, "total": 24}
+        assert p == {"pending": 24, "running": 0, "done": 0, "failed": 0, "cancelled": 0, "total": 24,
+                     "pending_other_version": 0}
         rows = results.summaries(session=session, sweep_id=sid)
     assert [(r["params"]["epsilon"], r["params"]["alpha_r"]) for r in rows] == [
         (0.0, 0.01), (0.0, 0.05), (0.0, 0.1), (0.1, 0.01), (0.1, 0.05), (0.1, 0.1)]
