@@ -32,6 +32,7 @@ from core.policy import (
 from core.tiles import changed_positions, tile_cells, tile_indices_into
 from core.traces import (
     COMMIT_EVERY,
+    FEATURE,
     add_pending,
     commit_group,
     committed_values,
@@ -161,7 +162,7 @@ def run_agent(
     curve = np.zeros(curve_points)
 
     n_active = ring_idx.shape[1]
-    idx = np.empty(n_active, dtype=np.int32)  # the current state's active features
+    idx = np.empty(n_active, dtype=FEATURE)  # the current state's active features
     cell = np.empty((low.shape[0], offsets), dtype=np.int64)  # and its cells (core.tiles)
     cell_next = np.empty_like(cell)
     moved = np.empty_like(cell)

@@ -45,6 +45,9 @@ import numpy as np
 from numba import njit
 
 COMMIT_EVERY = 16
+# features and positions, stored unsigned: numba adds a test for a negative index (Python's
+# a[-1]) to every read with a signed index from memory, and these are most of the reads
+FEATURE = np.uint32
 
 
 def trace_length(lam: float, threshold: float) -> int:
@@ -86,13 +89,13 @@ class Group(NamedTuple):
 def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) -> History:
     ring = longest + COMMIT_EVERY + 1
     cap = ring * n_active  # every position may change at every step (a reset)
-    return History(np.zeros((ring, n_active), dtype=np.int32), np.zeros((sizes[1], ring), dtype=np.int32),
+    return History(np.zeros((ring, n_active), dtype=FEATURE), np.zeros((sizes[1], ring), dtype=FEATURE),
                    np.zeros((3, ring), dtype=np.int64),
                    np.zeros((n_vars, ring), dtype=np.int64),
-                   sizes.astype(np.int64), np.zeros(n_active, dtype=np.int64),
-                   np.zeros(n_active, dtype=np.int32),
-                   np.zeros(cap, dtype=np.int32), np.zeros(cap, dtype=np.int32),
-                   np.zeros(cap, dtype=np.int32), np.zeros(ring, dtype=np.int64),
+                   sizes.astype(np.int64), np.zeros(n_active, dtype=FEATURE),
+                   np.zeros(n_active, dtype=FEATURE),
+                   np.zeros(cap, dtype=FEATURE), np.zeros(cap, dtype=FEATURE),
+                   np.zeros(cap, dtype=FEATURE), np.zeros(ring, dtype=np.int64),
                    np.zeros(1, dtype=np.int64))
 
 
@@ -282,7 +285,7 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, e
             live[k] = live[k] or ring_g[s, k] != 0.0
         s = s + 1 if s + 1 < ring else 0
     running = np.zeros(n_k)
-    writing = np.empty(n_k, dtype=np.int64)  # the learners with a nonzero running sum
+    writing = np.empty(n_k, dtype=FEATURE)  # the learners with a nonzero running sum
     adds = np.empty((n_k, 3))  # and what they add, per class
     s = first % ring
     for _ in range(first, upto):
