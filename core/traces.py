@@ -138,18 +138,14 @@ def committed_values(w, cw, sizes, idx, out):
 def moved_committed_values(w, cw, sizes, changed, m, old, idx, values, out):
     """out = committed values at the new state (features ``idx``), from ``values`` at the
     old one, whose features differ at the positions ``changed[:m]`` (w unchanged)."""
-    n_k = w.shape[1]
     n01 = sizes[0] + sizes[1]
-    for k in range(n_k):
-        out[k] = values[k]
-    # learner-inner: one feature's learners share a cache line and their sums are independent
-    for q in range(m):
-        p = changed[q]
-        cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
-        new = idx[p]
-        was = old[q]
-        for k in range(n_k):
-            out[k] += cw[k, cls] * (w[new, k] - w[was, k])
+    for k in range(w.shape[1]):
+        total = values[k]  # a local sum: out[k] in memory would be reloaded every entry
+        for q in range(m):
+            p = changed[q]
+            cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
+            total += cw[k, cls] * (w[idx[p], k] - w[old[q], k])
+        out[k] = total
 
 
 @njit(cache=True)
