@@ -63,7 +63,9 @@ class History(NamedTuple):
     # int32[n_singles, ring]: the single positions' features again, position-major, so
     # that a changed single is looked up in all stored states in one contiguous run
     ring_single: np.ndarray
-    count: np.ndarray  # int64[3, ring]: per class, tilings where that state shares the current tile
+    # float64[3, ring]: per class, tilings where that state shares the current tile (whole
+    # numbers, kept as floats for the products that use them)
+    count: np.ndarray
     var_count: np.ndarray  # int64[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
     changed: np.ndarray  # int64[n_active]: the positions whose tile changed at the last move
@@ -90,7 +92,7 @@ def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) ->
     ring = longest + COMMIT_EVERY + 1
     cap = ring * n_active  # every position may change at every step (a reset)
     return History(np.zeros((ring, n_active), dtype=FEATURE), np.zeros((sizes[1], ring), dtype=FEATURE),
-                   np.zeros((3, ring), dtype=np.int64),
+                   np.zeros((3, ring)),
                    np.zeros((n_vars, ring), dtype=np.int64),
                    sizes.astype(np.int64), np.zeros(n_active, dtype=FEATURE),
                    np.zeros(n_active, dtype=FEATURE),
