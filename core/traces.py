@@ -207,15 +207,19 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos
             f = stored[slot]
             var_count[row, slot] += (1 if f == new else 0) - (1 if f == was else 0)
     if m > 0:
+        # singles sum_i m_i, pairs ((sum_i m_i)^2 - sum_i m_i^2) / 2: whole numbers, exact as
+        # floats; variable by variable, so that the loops over the stored states vectorize
+        singles = count[1]
+        pairs = count[2]  # the squares' sum, until the last loop
+        singles[:] = 0.0
+        pairs[:] = 0.0
+        for i in range(n_vars):
+            for slot in range(ring):
+                c = float(var_count[i, slot])
+                singles[slot] += c
+                pairs[slot] += c * c
         for slot in range(ring):
-            singles = 0
-            squares = 0
-            for i in range(n_vars):
-                c = var_count[i, slot]
-                singles += c
-                squares += c * c
-            count[1, slot] = singles
-            count[2, slot] = (singles * singles - squares) // 2
+            pairs[slot] = (singles[slot] * singles[slot] - pairs[slot]) * 0.5
     nxt = (t + 1) % ring
     store_state(ring_idx, ring_single, sizes, nxt, idx)
     # the new state matches itself everywhere (it is the current state from now on)
