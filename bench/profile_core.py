@@ -8,7 +8,8 @@ compiled function's share of the samples.  ``--instructions moved_committed_valu
 prints that function's machine code with each instruction's share (a sample usually lands
 just after the instruction that stalled).  perf does not know numba's functions: the trial
 runs in a child process that compiles afresh (into a temporary cache) and writes the address
-of every compiled function, so that the samples can be told apart.  Needs Linux ``perf``.
+of every compiled function, so that the samples can be told apart.  Needs Linux ``perf`` and
+``objdump`` (binutils).
 """
 
 import argparse
