@@ -58,9 +58,9 @@ def trace_length(lam: float, threshold: float) -> int:
 
 
 class History(NamedTuple):
-    # int32[ring, n_active]: active features of the state of step j in row j % ring
+    # FEATURE[ring, n_active]: active features of the state of step j in row j % ring
     ring_idx: np.ndarray
-    # int32[n_singles, ring]: the single positions' features again, position-major, so
+    # FEATURE[n_singles, ring]: the single positions' features again, position-major, so
     # that a changed single is looked up in all stored states in one contiguous run
     ring_single: np.ndarray
     # float64[3, ring]: per class, tilings where that state shares the current tile (whole
@@ -68,12 +68,12 @@ class History(NamedTuple):
     count: np.ndarray
     var_count: np.ndarray  # int64[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
-    changed: np.ndarray  # int64[n_active]: the positions whose tile changed at the last move
-    old: np.ndarray  # int32[n_active]: their features before it
+    changed: np.ndarray  # FEATURE[n_active]: the positions whose tile changed at the last move
+    old: np.ndarray  # FEATURE[n_active]: their features before it
     # the log of tile changes, event e at e % cap: position, old feature, new feature
-    ev_pos: np.ndarray  # int32[cap]
-    ev_old: np.ndarray  # int32[cap]
-    ev_new: np.ndarray  # int32[cap]
+    ev_pos: np.ndarray  # FEATURE[cap]
+    ev_old: np.ndarray  # FEATURE[cap]
+    ev_new: np.ndarray  # FEATURE[cap]
     ev_start: np.ndarray  # int64[ring]: the first event between the states of steps j and j+1
     ev_count: np.ndarray  # int64[1]: events logged so far
 
@@ -179,7 +179,7 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos
     A pair tiling matches where both its variables' tiles match, so the pair count is
     sum_{i<j} m_i m_j over the per-variable counts m_i: only the changed single
     positions are looked up in the stored states, not the many pairs they drag along."""
-    ring, n_active = ring_idx.shape
+    ring = ring_idx.shape[0]
     cap = ev_pos.shape[0]
     e = ev_count[0]
     ev_start[t % ring] = e
