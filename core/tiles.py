@@ -144,19 +144,13 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
             block = (tiles[i] + 1) * nj
             for oi in range(k):
                 row = base + oi * k * block + cell_new[i, oi] * nj
-                if cell_new[i, oi] != cell[i, oi]:  # every tiling of this row
-                    for oj in range(k):
-                        changed[m] = pos + oj
-                        old[m] = idx[pos + oj]
-                        idx[pos + oj] = row + oj * block + cell_new[j, oj]
-                        m += 1
-                else:
-                    for q in range(n_moved[j]):
-                        oj = moved[j, q]
-                        changed[m] = pos + oj
-                        old[m] = idx[pos + oj]
-                        idx[pos + oj] = row + oj * block + cell_new[j, oj]
-                        m += 1
+                every = cell_new[i, oi] != cell[i, oi]  # every tiling of this row, else j's moved ones
+                for q in range(k if every else n_moved[j]):
+                    oj = q if every else moved[j, q]
+                    changed[m] = pos + oj
+                    old[m] = idx[pos + oj]
+                    idx[pos + oj] = row + oj * block + cell_new[j, oj]
+                    m += 1
                 pos += k
             base += k * k * block
     return m
