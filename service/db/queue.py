@@ -178,16 +178,18 @@ def cancel_sweep(*, session: Session, sweep_id: int) -> int:
 def progress(*, session: Session, sweep_id: int) -> dict[str, int]:
     """Trials of a sweep by status, the total, and the pending ones that this version's
     workers do not claim (of another ``RESULTS_VERSION``: submitted before an upgrade, say)."""
-    counts = dict(session.execute(
-        select(Trial.status, func.count()).join(SweepTrial, SweepTrial.trial_id == Trial.id)
-        .where(SweepTrial.sweep_id == sweep_id).group_by(Trial.status)).tuples().all())
-    out = {s.value: int(counts.get(s.value, 0)) for s in TrialStatus}
-    out["total"] = sum(out.values())
-    out["pending_other_version"] = 0 if not out["pending"] else int(session.execute(
-        select(func.count()).select_from(Trial).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+    other = Config.results_version != RESULTS_VERSION
+    rows = session.execute(
+        select(Trial.status, other, func.count()).join(SweepTrial, SweepTrial.trial_id == Trial.id)
         .join(Config, Config.id == Trial.config_id)
-        .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.pending,
-               Config.results_version != RESULTS_VERSION)).scalar_one())
+        .where(SweepTrial.sweep_id == sweep_id).group_by(Trial.status, other)).tuples().all()
+    out = {s.value: 0 for s in TrialStatus}
+    out["pending_other_version"] = 0
+    for status, of_other, n in rows:
+        out[status] += int(n)
+        if of_other and status == TrialStatus.pending:
+            out["pending_other_version"] += int(n)
+    out["total"] = sum(out[s.value] for s in TrialStatus)
     return out
 
 
