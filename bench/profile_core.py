@@ -38,11 +38,12 @@ def readable(mangled: str) -> str:
     return ".".join(parts) or mangled[:60]
 
 
-def p_is_exported(library, name: str) -> bool:  # type: ignore[no-untyped-def]
+def address_of(library, name: str) -> int:  # type: ignore[no-untyped-def]
+    """Where an exported function of a compiled library is, or 0 for an internal one."""
     try:
-        return bool(library.get_pointer_to_function(name))
+        return int(library.get_pointer_to_function(name) or 0)
     except Exception:  # noqa: BLE001 (numba raises several kinds for an internal name)
-        return False
+        return 0
 
 
 def child(sweep: str, index: int, steps: int, out: Path) -> None:
@@ -65,8 +66,8 @@ def child(sweep: str, index: int, steps: int, out: Path) -> None:
                                  check=True).stdout
         local = [(int(p[0], 16), int(p[4], 16), p[5]) for p in map(str.split, symbols.splitlines())
                  if len(p) == 6 and p[2] == "F" and p[3] == ".ltext"]
-        base = next((library.get_pointer_to_function(name) - offset for offset, _, name in local
-                     if p_is_exported(library, name)), None)
+        base = next((address - offset for offset, _, name in local
+                     if (address := address_of(library, name))), None)
         if base is not None:
             for offset, size, name in local:
                 functions[base + offset] = (size, readable(name))
