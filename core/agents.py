@@ -124,7 +124,7 @@ def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon, greedy_first,
     low, high, width, tiles, offsets,
-    ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
+    ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n, ev_singles, ev_next,
     c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
     a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, a_done,
     steps, curve_points, agent_rng, env_rng, record,
@@ -207,14 +207,16 @@ def run_agent(
             nxt = env_reset(env, env_rng, env_params)
         tile_cells(nxt, low, high, width, tiles, offsets, cell_next)
         m = changed_positions(cell, cell_next, tiles, offsets, idx, changed, old, moved, n_moved)
-        move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
-                t, idx, m)
+        move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n,
+                ev_singles, ev_next, t, idx, m)
         if 2 * m > n_active:  # a reset: summing afresh is cheaper
             committed_values(c_w, c_cw, sizes, idx, c_comm_next)
             committed_values(a_w, a_cw, sizes, idx, a_comm_next)
         else:
-            moved_committed_values(c_w, c_cw, sizes, changed, m, old, idx, c_comm, c_comm_next)
-            moved_committed_values(a_w, a_cw, sizes, changed, m, old, idx, a_comm, a_comm_next)
+            run = t % ring_idx.shape[0]
+            start, n_singles = ev_start[run], ev_singles[run]
+            moved_committed_values(c_w, c_cw, ev_old, ev_new, start, n_singles, m, c_comm, c_comm_next)
+            moved_committed_values(a_w, a_cw, ev_old, ev_new, start, n_singles, m, a_comm, a_comm_next)
         for k in range(n_c):
             v_next[k] = c_comm_next[k]
         add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_next)
@@ -262,9 +264,9 @@ def run_agent(
         step_group(a_ring_g, a_ring_c, a_pw, t, a_g, a_step)
         if (t + 1) % COMMIT_EVERY == 0:
             commit_group(c_w, c_cw, sizes, c_ring_g, c_ring_c, c_done, ring_idx,
-                         ev_pos, ev_old, ev_new, ev_start, t - len_c + 1)
+                         ev_old, ev_new, ev_start, ev_n, ev_singles, t - len_c + 1)
             commit_group(a_w, a_cw, sizes, a_ring_g, a_ring_c, a_done, ring_idx,
-                         ev_pos, ev_old, ev_new, ev_start, t - len_a + 1)
+                         ev_old, ev_new, ev_start, ev_n, ev_singles, t - len_a + 1)
             committed_values(c_w, c_cw, sizes, idx, c_comm_next)
             committed_values(a_w, a_cw, sizes, idx, a_comm_next)
 

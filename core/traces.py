@@ -70,12 +70,15 @@ class History(NamedTuple):
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
     changed: np.ndarray  # FEATURE[n_active]: the positions whose tile changed at the last move
     old: np.ndarray  # FEATURE[n_active]: their features before it
-    # the log of tile changes, event e at e % cap: position, old feature, new feature
-    ev_pos: np.ndarray  # FEATURE[cap]
+    # the log of tile changes: the move from the state of step j to that of j+1 as one run
+    # of events ev_start[j % ring] .. + ev_n[j % ring] (old and new feature), the changes at
+    # single positions first (ev_singles of them), then those at pairs (the bias never changes)
     ev_old: np.ndarray  # FEATURE[cap]
     ev_new: np.ndarray  # FEATURE[cap]
-    ev_start: np.ndarray  # int64[ring]: the first event between the states of steps j and j+1
-    ev_count: np.ndarray  # int64[1]: events logged so far
+    ev_start: np.ndarray  # int64[ring]
+    ev_n: np.ndarray  # int64[ring]
+    ev_singles: np.ndarray  # int64[ring]
+    ev_next: np.ndarray  # int64[1]: where the next move's run starts
 
 
 class Group(NamedTuple):
@@ -90,15 +93,17 @@ class Group(NamedTuple):
 
 def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) -> History:
     ring = longest + COMMIT_EVERY + 1
-    cap = ring * n_active  # every position may change at every step (a reset)
+    # a move changes at most every position (a reset), and a run that would pass the end
+    # starts at 0 instead: the ring's moves fit with one such gap to spare
+    cap = (ring + 1) * n_active
     return History(np.zeros((ring, n_active), dtype=FEATURE), np.zeros((sizes[1], ring), dtype=FEATURE),
                    np.zeros((3, ring)),
                    np.zeros((n_vars, ring), dtype=np.int64),
                    sizes.astype(np.int64), np.zeros(n_active, dtype=FEATURE),
                    np.zeros(n_active, dtype=FEATURE),
                    np.zeros(cap, dtype=FEATURE), np.zeros(cap, dtype=FEATURE),
-                   np.zeros(cap, dtype=FEATURE), np.zeros(ring, dtype=np.int64),
-                   np.zeros(1, dtype=np.int64))
+                   np.zeros(ring, dtype=np.int64), np.zeros(ring, dtype=np.int64),
+                   np.zeros(ring, dtype=np.int64), np.zeros(1, dtype=np.int64))
 
 
 def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: float,
@@ -137,16 +142,19 @@ def committed_values(w, cw, sizes, idx, out):
 
 
 @njit(cache=True)
-def moved_committed_values(w, cw, sizes, changed, m, old, idx, values, out):
-    """out = committed values at the new state (features ``idx``), from ``values`` at the
-    old one, whose features differ at the positions ``changed[:m]`` (w unchanged)."""
-    n01 = sizes[0] + sizes[1]
+def moved_committed_values(w, cw, ev_old, ev_new, start, n_singles, m, values, out):
+    """out = committed values at the new state, from ``values`` at the old one, whose
+    features differ by the logged run of m changes from ``start`` (w unchanged)."""
+    singles_end = start + n_singles
+    end = start + m
     for k in range(w.shape[1]):
         total = values[k]  # a local sum: out[k] in memory would be reloaded every entry
-        for q in range(m):
-            p = changed[q]
-            cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
-            total += cw[k, cls] * (w[idx[p], k] - w[old[q], k])
+        cw_single = cw[k, 1]
+        for e in range(start, singles_end):
+            total += cw_single * (w[ev_new[e], k] - w[ev_old[e], k])
+        cw_pair = cw[k, 2]
+        for e in range(singles_end, end):
+            total += cw_pair * (w[ev_new[e], k] - w[ev_old[e], k])
         out[k] = total
 
 
@@ -170,35 +178,33 @@ def add_pending(ring_g, ring_c, cw2, count, first, last, out):
 
 
 @njit(cache=True)
-def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos, ev_old, ev_new, ev_start, ev_count,
-            t, idx, m):
+def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n, ev_singles,
+            ev_next, t, idx, m):
     """Store the state of step t+1 (active features ``idx``, reached by changing the m
-    positions ``changed[:m]`` from the features ``old[:m]``), log its tile changes and
-    make every stored state's match counts refer to it.
+    positions ``changed[:m]``, ascending, from the features ``old[:m]``), log its tile
+    changes and make every stored state's match counts refer to it.
 
     A pair tiling matches where both its variables' tiles match, so the pair count is
     sum_{i<j} m_i m_j over the per-variable counts m_i: only the changed single
     positions are looked up in the stored states, not the many pairs they drag along."""
     ring = ring_idx.shape[0]
-    cap = ev_pos.shape[0]
-    e = ev_count[0]
-    ev_start[t % ring] = e
-    slot = e % cap
+    slot_t = t % ring
+    start = ev_next[0]
+    if start + m > ev_old.shape[0]:
+        start = 0
     for q in range(m):
-        p = changed[q]
-        ev_pos[slot] = p
-        ev_old[slot] = old[q]
-        ev_new[slot] = idx[p]
-        slot = slot + 1 if slot + 1 < cap else 0
-    ev_count[0] = e + m
+        ev_old[start + q] = old[q]
+        ev_new[start + q] = idx[changed[q]]
+    ev_start[slot_t] = start
+    ev_n[slot_t] = m
+    ev_next[0] = start + m
     n_vars = var_count.shape[0]
     k = sizes[1] // n_vars
     n01 = sizes[0] + sizes[1]
-    for q in range(m):
-        p = changed[q]
-        if p >= n01:  # ascending: the singles come first
-            break
-        was = old[q]
+    n_singles = 0
+    while n_singles < m and changed[n_singles] < n01:
+        p = changed[n_singles]
+        was = old[n_singles]
         new = idx[p]
         row = (p - sizes[0]) // k
         # over all columns at once: a stale column's counts are reset before use
@@ -206,6 +212,8 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_pos
         for slot in range(ring):
             f = stored[slot]
             var_count[row, slot] += (1 if f == new else 0) - (1 if f == was else 0)
+        n_singles += 1
+    ev_singles[slot_t] = n_singles
     if m > 0:
         # singles sum_i m_i, pairs ((sum_i m_i)^2 - sum_i m_i^2) / 2: whole numbers, exact as
         # floats; variable by variable, so that the loops over the stored states vectorize
@@ -267,18 +275,16 @@ def step_group(ring_g, ring_c, pw, t, g, step):
 
 
 @njit(cache=True)
-def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, ev_new, ev_start, upto):
+def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, ev_start, ev_n, ev_singles, upto):
     """Write the vectors done[0]+1 .. upto (their L steps over) into w, by telescoping.
 
-    Learner-inner, so that each logged change is read once; every learner still
-    receives its additions in the same order."""
+    Each learner's additions come in the order of the logged changes; learners write
+    disjoint entries, so a move's run is written learner by learner."""
     first = done[0] + 1
     if upto < first:
         return
     ring = ring_g.shape[0]
-    cap = ev_pos.shape[0]
     n_k = w.shape[1]
-    n01 = sizes[0] + sizes[1]
     last_slot = upto % ring
     live = np.zeros(n_k, dtype=np.bool_)  # an unchosen type's learner has nothing to write
     s = first % ring
@@ -287,32 +293,24 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_pos, ev_old, e
             live[k] = live[k] or ring_g[s, k] != 0.0
         s = s + 1 if s + 1 < ring else 0
     running = np.zeros(n_k)
-    writing = np.empty(n_k, dtype=FEATURE)  # the learners with a nonzero running sum
-    adds = np.empty((n_k, 3))  # and what they add, per class
     s = first % ring
     for _ in range(first, upto):
-        n_w = 0
+        start = ev_start[s]
+        singles_end = start + ev_singles[s]
+        end = start + ev_n[s]
         for k in range(n_k):
             if live[k]:
                 running[k] += ring_c[s, k] * ring_g[s, k]
                 if running[k] != 0.0:
-                    writing[n_w] = k
-                    for cls in range(3):
-                        adds[n_w, cls] = running[k] * cw[k, cls]
-                    n_w += 1
-        s_next = s + 1 if s + 1 < ring else 0
-        slot = ev_start[s] % cap
-        for _ in range(ev_start[s], ev_start[s_next]):
-            p = ev_pos[slot]
-            cls = 0 if p < sizes[0] else (1 if p < n01 else 2)
-            old = ev_old[slot]
-            new = ev_new[slot]
-            for i in range(n_w):
-                k = writing[i]
-                w[old, k] += adds[i, cls]
-                w[new, k] -= adds[i, cls]
-            slot = slot + 1 if slot + 1 < cap else 0
-        s = s_next
+                    add_single = running[k] * cw[k, 1]
+                    for e in range(start, singles_end):
+                        w[ev_old[e], k] += add_single
+                        w[ev_new[e], k] -= add_single
+                    add_pair = running[k] * cw[k, 2]
+                    for e in range(singles_end, end):
+                        w[ev_old[e], k] += add_pair
+                        w[ev_new[e], k] -= add_pair
+        s = s + 1 if s + 1 < ring else 0
     for k in range(n_k):
         if live[k]:
             running[k] += ring_c[last_slot, k] * ring_g[last_slot, k]
