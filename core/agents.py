@@ -38,6 +38,7 @@ from core.traces import (
     committed_values,
     move_to,
     moved_committed_values,
+    refresh_overlaps,
     start_column,
     step_group,
     store_state,
@@ -125,8 +126,8 @@ def run_agent(
     alphas, epsilon, greedy_first,
     low, high, width, tiles, offsets,
     ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n, ev_singles, ev_next,
-    c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_pw, c_done,
-    a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_pw, a_done,
+    c_w, c_cw, c_cw2, c_ring_g, c_ring_c, c_overlap, c_pw, c_done,
+    a_w, a_cw, a_cw2, a_ring_g, a_ring_c, a_overlap, a_pw, a_done,
     steps, curve_points, agent_rng, env_rng, record,
 ):
     """Run one trial; returns (total_return, events, curve).
@@ -171,6 +172,8 @@ def run_agent(
     tile_indices_into(state, low, high, width, tiles, offsets, idx, cell)
     store_state(ring_idx, ring_single, sizes, 0, idx)
     start_column(count, var_count, sizes, 0)
+    refresh_overlaps(c_cw2, count, c_overlap)
+    refresh_overlaps(a_cw2, count, a_overlap)
     committed_values(c_w, c_cw, sizes, idx, c_comm)
     committed_values(a_w, a_cw, sizes, idx, a_comm)
     r_bar = 0.0
@@ -181,10 +184,10 @@ def run_agent(
         # values and preferences at s under the current weights
         for k in range(n_c):
             v_now[k] = c_comm[k]
-        add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_now)
+        add_pending(c_ring_g, c_ring_c, c_overlap, c_done[0] + 1, t - 1, v_now)
         for k in range(n_a):
             pref[k] = a_comm[k]
-        add_pending(a_ring_g, a_ring_c, a_cw2, count, a_done[0] + 1, t - 1, pref)
+        add_pending(a_ring_g, a_ring_c, a_overlap, a_done[0] + 1, t - 1, pref)
         if double:
             softmax(pref, 2 * n, probs)
             d = choose_softmax_type(probs, agent_rng.random()) if n > 1 else 0
@@ -209,6 +212,8 @@ def run_agent(
         m = changed_positions(cell, cell_next, tiles, offsets, idx, changed, old, moved, n_moved)
         move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n,
                 ev_singles, ev_next, t, idx, m)
+        refresh_overlaps(c_cw2, count, c_overlap)
+        refresh_overlaps(a_cw2, count, a_overlap)
         if 2 * m > n_active:  # a reset: summing afresh is cheaper
             committed_values(c_w, c_cw, sizes, idx, c_comm_next)
             committed_values(a_w, a_cw, sizes, idx, a_comm_next)
@@ -219,7 +224,7 @@ def run_agent(
             moved_committed_values(a_w, a_cw, ev_old, ev_new, start, n_singles, m, a_comm, a_comm_next)
         for k in range(n_c):
             v_next[k] = c_comm_next[k]
-        add_pending(c_ring_g, c_ring_c, c_cw2, count, c_done[0] + 1, t - 1, v_next)
+        add_pending(c_ring_g, c_ring_c, c_overlap, c_done[0] + 1, t - 1, v_next)
         if terminal and reset_zero:
             for k in range(n_c):
                 v_next[k] = 0.0

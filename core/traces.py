@@ -87,6 +87,9 @@ class Group(NamedTuple):
     cw2: np.ndarray  # float64[K, 3]: its square
     ring_g: np.ndarray  # float64[ring, K]: the pushed vectors' coefficients g
     ring_c: np.ndarray  # float64[ring, K]: their sums c so far
+    # float64[K, ring]: x(s_j).x(s) of each stored state j with the current state s, per
+    # learner (its class weights), refreshed when the state moves
+    overlap: np.ndarray
     pw: np.ndarray  # float64[L]: lambda^m
     done: np.ndarray  # int64[1]: the last committed step
 
@@ -115,6 +118,7 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
     w = np.empty((n_features, k))
     w[:, :] = initial[None, :]
     return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((ring, k)), np.zeros((ring, k)),
+                 np.zeros((k, ring)),
                  lam ** np.arange(length, dtype=np.float64), np.full(1, -1, dtype=np.int64))
 
 
@@ -159,22 +163,33 @@ def moved_committed_values(w, cw, ev_old, ev_new, start, n_singles, m, values, o
 
 
 @njit(cache=True)
-def add_pending(ring_g, ring_c, cw2, count, first, last, out):
+def add_pending(ring_g, ring_c, overlap, first, last, out):
     """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the uncommitted vectors' share."""
     ring = ring_g.shape[0]
     first = max(first, 0)
     for k in range(ring_g.shape[1]):
         total = out[k]  # a local sum: out[k] in memory would be reloaded every entry
+        overlap_k = overlap[k]
         slot = first % ring  # stepped by hand below: an integer division per entry is slow
         for _ in range(first, last + 1):
             g = ring_g[slot, k]
             if g != 0.0:
-                overlap = cw2[k, 0] * count[0, slot] + cw2[k, 1] * count[1, slot] + cw2[k, 2] * count[2, slot]
-                total += ring_c[slot, k] * g * overlap
+                total += ring_c[slot, k] * g * overlap_k[slot]
             slot += 1
             if slot == ring:
                 slot = 0
         out[k] = total
+
+
+@njit(cache=True)
+def refresh_overlaps(cw2, count, overlap):
+    """overlap[k, j] = x(s_j).x(s) = sum over classes of weight^2 x matching tilings."""
+    bias, singles, pairs = count[0], count[1], count[2]
+    for k in range(cw2.shape[0]):
+        w_bias, w_single, w_pair = cw2[k, 0], cw2[k, 1], cw2[k, 2]
+        overlap_k = overlap[k]
+        for slot in range(overlap_k.shape[0]):
+            overlap_k[slot] = w_bias * bias[slot] + w_single * singles[slot] + w_pair * pairs[slot]
 
 
 @njit(cache=True)
