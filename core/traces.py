@@ -126,6 +126,7 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
 def committed_values(w, cw, sizes, idx, out):
     """out[k] = w_k . x(s) over the committed weights."""
     for k in range(w.shape[1]):
+        w_k = w[:, k]
         total = 0.0
         i = 0
         for cls in range(3):
@@ -133,13 +134,13 @@ def committed_values(w, cw, sizes, idx, out):
             # four running sums in a fixed order: fast, and the same on every machine
             a0 = a1 = a2 = a3 = 0.0
             while i + 4 <= end:
-                a0 += w[idx[i], k]
-                a1 += w[idx[i + 1], k]
-                a2 += w[idx[i + 2], k]
-                a3 += w[idx[i + 3], k]
+                a0 += w_k[idx[i]]
+                a1 += w_k[idx[i + 1]]
+                a2 += w_k[idx[i + 2]]
+                a3 += w_k[idx[i + 3]]
                 i += 4
             while i < end:
-                a0 += w[idx[i], k]
+                a0 += w_k[idx[i]]
                 i += 1
             total += cw[k, cls] * ((a0 + a1) + (a2 + a3))
         out[k] = total
@@ -149,17 +150,20 @@ def committed_values(w, cw, sizes, idx, out):
 def moved_committed_values(w, cw, ev_old, ev_new, start, n_singles, m, values, out):
     """out = committed values at the new state, from ``values`` at the old one, whose
     features differ by the logged run of m changes from ``start`` (w unchanged)."""
-    singles_end = start + n_singles
-    end = start + m
+    # runs as views from 0: numba tests a signed index for Python's a[-1], not one from range(n)
+    singles_old, singles_new = ev_old[start:start + n_singles], ev_new[start:start + n_singles]
+    pairs_old, pairs_new = ev_old[start + n_singles:start + m], ev_new[start + n_singles:start + m]
     for k in range(w.shape[1]):
-        total = values[k]  # a local sum: out[k] in memory would be reloaded every entry
-        cw_single = cw[k, 1]
-        for e in range(start, singles_end):
-            total += cw_single * (w[ev_new[e], k] - w[ev_old[e], k])
-        cw_pair = cw[k, 2]
-        for e in range(singles_end, end):
-            total += cw_pair * (w[ev_new[e], k] - w[ev_old[e], k])
-        out[k] = total
+        total = moved_sum(w[:, k], singles_old, singles_new, cw[k, 1], values[k])
+        out[k] = moved_sum(w[:, k], pairs_old, pairs_new, cw[k, 2], total)
+
+
+@njit(cache=True)
+def moved_sum(w_k, old, new, weight, total):
+    """``total`` plus one learner's change of value over the changes old -> new of one class."""
+    for q in range(old.shape[0]):
+        total += weight * (w_k[new[q]] - w_k[old[q]])
+    return total
 
 
 @njit(cache=True)
@@ -313,29 +317,35 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, e
         start = ev_start[s]
         singles_end = start + ev_singles[s]
         end = start + ev_n[s]
+        # runs as views from 0: numba tests a signed index for Python's a[-1], not one from range(n)
+        singles_old, singles_new = ev_old[start:singles_end], ev_new[start:singles_end]
+        pairs_old, pairs_new = ev_old[singles_end:end], ev_new[singles_end:end]
         for k in range(n_k):
             if live[k]:
                 running[k] += ring_c[s, k] * ring_g[s, k]
                 if running[k] != 0.0:
-                    add_single = running[k] * cw[k, 1]
-                    for e in range(start, singles_end):
-                        w[ev_old[e], k] += add_single
-                        w[ev_new[e], k] -= add_single
-                    add_pair = running[k] * cw[k, 2]
-                    for e in range(singles_end, end):
-                        w[ev_old[e], k] += add_pair
-                        w[ev_new[e], k] -= add_pair
+                    telescope(w[:, k], singles_old, singles_new, running[k] * cw[k, 1])
+                    telescope(w[:, k], pairs_old, pairs_new, running[k] * cw[k, 2])
         s = s + 1 if s + 1 < ring else 0
     for k in range(n_k):
         if live[k]:
             running[k] += ring_c[last_slot, k] * ring_g[last_slot, k]
-    p = 0
-    for cls in range(3):
-        end = p + sizes[cls]
-        while p < end:
-            f = ring_idx[last_slot, p]
-            for k in range(n_k):
-                if live[k]:
-                    w[f, k] += running[k] * cw[k, cls]
-            p += 1
+    for k in range(n_k):
+        if live[k]:
+            w_k = w[:, k]
+            p = 0
+            for cls in range(3):
+                add = running[k] * cw[k, cls]
+                end = p + sizes[cls]
+                while p < end:
+                    w_k[ring_idx[last_slot, p]] += add
+                    p += 1
     done[0] = upto
+
+
+@njit(cache=True)
+def telescope(w_k, old, new, add):
+    """One learner's share of a run of changes: ``add`` to each old tile, ``-add`` to each new one."""
+    for q in range(old.shape[0]):
+        w_k[old[q]] += add
+        w_k[new[q]] -= add
