@@ -7,11 +7,16 @@ variable, a pair) has ``k^|S|`` tilings, one per offset vector ``o`` with
 ``floor((x_i - lo_i) / w_i + o_i / k)`` (``n_i + 1`` cells), and the tiling adds
 one active feature.
 
-Layout of the feature vector and of the active list (both in this order):
-index 0 the bias; then for each variable ``i`` its ``k`` tilings (offset ``o``
-ascending, ``n_i + 1`` cells each); then for each pair ``i < j`` (lexicographic)
-its ``k^2`` tilings, tiling ``m`` having ``o_i = m // k``, ``o_j = m % k``, cells
-numbered ``c_i * (n_j + 1) + c_j``.
+Layout of the active list: position 0 the bias; then for each variable ``i`` its
+``k`` tilings (offset ``o`` ascending); then for each pair ``i < j`` (lexicographic)
+its ``k^2`` tilings, tiling ``m`` having ``o_i = m // k``, ``o_j = m % k``.  Layout of
+the feature vector: the bias, each variable's block, each pair's block, in the same
+order; a variable's feature for cell ``c`` at offset ``o`` is ``c * k + o`` in its
+block, a pair's for cells ``(c_i, c_j)`` at offsets ``(o_i, o_j)`` is
+``o_i * k * cells + (c_i * (n_j + 1) + c_j) * k + o_j`` (``cells = (n_i + 1)(n_j + 1)``).
+Neighbouring offsets of the last variable sit side by side: a state's tile at offset
+``o + 1`` is the same cell as at ``o`` or the next, so the tilings that change together
+when one variable crosses a tile share cache lines (fewer misses, the same results).
 
 Each active feature of subspace ``S`` weighs ``k^(-|S| * exponent)``, and the
 active weights are scaled to unit L2 norm, so every subspace carries equal
@@ -132,7 +137,7 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
                 n_moved[i] += 1
                 changed[m] = pos + o
                 old[m] = idx[pos + o]
-                idx[pos + o] = base + o * n + cell_new[i, o]
+                idx[pos + o] = base + cell_new[i, o] * k + o
                 m += 1
         pos += k
         base += k * n
@@ -143,13 +148,13 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
             nj = tiles[j] + 1
             block = (tiles[i] + 1) * nj
             for oi in range(k):
-                row = base + oi * k * block + cell_new[i, oi] * nj
+                row = base + oi * k * block + cell_new[i, oi] * nj * k
                 every = cell_new[i, oi] != cell[i, oi]  # every tiling of this row, else j's moved ones
                 for q in range(k if every else n_moved[j]):
                     oj = q if every else moved[j, q]
                     changed[m] = pos + oj
                     old[m] = idx[pos + oj]
-                    idx[pos + oj] = row + oj * block + cell_new[j, oj]
+                    idx[pos + oj] = row + cell_new[j, oj] * k + oj
                     m += 1
                 pos += k
             base += k * k * block

@@ -1,5 +1,7 @@
 """The environments step for step against Gymnasium's own, and the tile coder against SPEC §2."""
 
+import itertools
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -108,6 +110,20 @@ def test_tile_indices_equal_plain_python(env, overrides):
         assert np.allclose(coder.weights, weights, rtol=1e-15, atol=0)
         assert n_features == coder.n_features
         assert out.max() < coder.n_features
+
+
+def test_every_feature_is_one_tiling_and_cell():
+    """The layout numbers each (tiling, cell) once: states covering every cell of every
+    offset reach every feature, and no two tilings share one."""
+    variables = [(0.0, 1.0, 3), (0.0, 1.0, 2), (0.0, 1.0, 4)]
+    k = 3
+    grid = [np.linspace(0.0, 1.0, 2 * n * k + 1) for _, _, n in variables]
+    seen: dict[int, int] = {}
+    for state in itertools.product(*grid):
+        idx, _, n_features = reference_tiles(np.array(state), variables, k)
+        for position, feature in enumerate(idx):
+            assert seen.setdefault(int(feature), position) == position
+    assert sorted(seen) == list(range(n_features))
 
 
 @pytest.mark.parametrize("env", ["cartpole", "mountaincar"])

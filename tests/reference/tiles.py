@@ -24,7 +24,9 @@ def reference_tiles(state, variables, k, exponent=0.5, normalize=True):
                 x = min(max(state[i], lo), hi)
                 c = min(max(math.floor((x - lo) / w + o / k), 0), n)
                 cell = cell * ncell + c
-            indices.append(base + m * block + cell)
+            # the last variable's offset innermost, next to the tile of the neighbouring offset
+            outer, inner = divmod(m, k)
+            indices.append(base + outer * k * block + cell * k + inner)
             raw.append(len(tilings) ** -exponent)
         base += len(tilings) * block
     weights = np.array(raw) if normalize else np.ones(len(raw))
