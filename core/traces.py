@@ -85,12 +85,12 @@ class Group(NamedTuple):
     w: np.ndarray  # float64[n_features, K]: committed weights
     cw: np.ndarray  # float64[K, 3]: the weight of each class, per learner
     cw2: np.ndarray  # float64[K, 3]: its square
-    ring_g: np.ndarray  # float64[ring, K]: the pushed vectors' coefficients g
-    ring_c: np.ndarray  # float64[ring, K]: their sums c so far
+    ring_g: np.ndarray  # float64[K, ring]: the pushed vectors' coefficients g
+    ring_c: np.ndarray  # float64[K, ring]: their sums c so far
     # float64[K, ring]: x(s_j).x(s) of each stored state j with the current state s, per
     # learner (its class weights), refreshed when the state moves
     overlap: np.ndarray
-    pw: np.ndarray  # float64[L]: lambda^m
+    pw: np.ndarray  # float64[L]: lambda^(L-1-q): the decay of the vector q steps after the trace's oldest
     done: np.ndarray  # int64[1]: the last committed step
 
 
@@ -117,9 +117,9 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
     length = trace_length(lam, threshold)
     w = np.empty((n_features, k))
     w[:, :] = initial[None, :]
-    return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((ring, k)), np.zeros((ring, k)),
+    return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((k, ring)), np.zeros((k, ring)),
                  np.zeros((k, ring)),
-                 lam ** np.arange(length, dtype=np.float64), np.full(1, -1, dtype=np.int64))
+                 lam ** np.arange(length - 1, -1, -1, dtype=np.float64), np.full(1, -1, dtype=np.int64))
 
 
 @njit(cache=True)
@@ -167,22 +167,34 @@ def moved_sum(w_k, old, new, weight, total):
 
 
 @njit(cache=True)
+def ring_runs(first, last, ring):
+    """The slots of steps first..last (at most ``ring`` of them) as two runs: a..a_end, 0..b_end."""
+    n = last - first + 1
+    a = first % ring
+    a_end = min(a + n, ring)
+    return a, a_end, n - (a_end - a)
+
+
+@njit(cache=True)
 def add_pending(ring_g, ring_c, overlap, first, last, out):
     """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the uncommitted vectors' share."""
-    ring = ring_g.shape[0]
     first = max(first, 0)
-    for k in range(ring_g.shape[1]):
-        total = out[k]  # a local sum: out[k] in memory would be reloaded every entry
-        overlap_k = overlap[k]
-        slot = first % ring  # stepped by hand below: an integer division per entry is slow
-        for _ in range(first, last + 1):
-            g = ring_g[slot, k]
-            if g != 0.0:
-                total += ring_c[slot, k] * g * overlap_k[slot]
-            slot += 1
-            if slot == ring:
-                slot = 0
-        out[k] = total
+    if last < first:
+        return
+    a, a_end, b_end = ring_runs(first, last, ring_g.shape[1])
+    for k in range(ring_g.shape[0]):
+        g, c, o = ring_g[k], ring_c[k], overlap[k]
+        total = pending_sum(g[a:a_end], c[a:a_end], o[a:a_end], out[k])
+        out[k] = pending_sum(g[:b_end], c[:b_end], o[:b_end], total)
+
+
+@njit(cache=True)
+def pending_sum(g, c, overlap, total):
+    """``total`` plus one learner's sum of c_j g_j x(s_j).x(s) over a run of slots."""
+    for i in range(g.shape[0]):
+        if g[i] != 0.0:
+            total += c[i] * g[i] * overlap[i]
+    return total
 
 
 @njit(cache=True)
@@ -275,22 +287,24 @@ def start_column(count, var_count, sizes, slot):
 def step_group(ring_g, ring_c, pw, t, g, step):
     """Push v_t = g_k x(s_t) (its features are the history's column t) and apply
     w_k += step_k z_t, by adding step_k lambda^(t-j) to the c of each vector j in the trace."""
-    ring = ring_g.shape[0]
+    ring = ring_g.shape[1]
     length = pw.shape[0]
-    n_k = ring_g.shape[1]
     slot = t % ring
-    for k in range(n_k):
-        ring_g[slot, k] = g[k]
-        ring_c[slot, k] = 0.0
     first = max(t - length + 1, 0)
-    s = first % ring
-    for j in range(first, t + 1):
-        lam = pw[t - j]
-        for k in range(n_k):
-            ring_c[s, k] += step[k] * lam
-        s += 1
-        if s == ring:
-            s = 0
+    a, a_end, b_end = ring_runs(first, t, ring)
+    decay = pw[length - (t - first + 1):]  # lambda^(t-j) for j = first..t
+    split = a_end - a
+    for k in range(ring_g.shape[0]):
+        ring_g[k, slot] = g[k]
+        ring_c[k, slot] = 0.0
+        add_decayed(ring_c[k, a:a_end], decay[:split], step[k])
+        add_decayed(ring_c[k, :b_end], decay[split:], step[k])
+
+
+@njit(cache=True)
+def add_decayed(c, decay, step):
+    for i in range(c.shape[0]):
+        c[i] += step * decay[i]
 
 
 @njit(cache=True)
@@ -302,14 +316,14 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, e
     first = done[0] + 1
     if upto < first:
         return
-    ring = ring_g.shape[0]
+    ring = ring_g.shape[1]
     n_k = w.shape[1]
     last_slot = upto % ring
     live = np.zeros(n_k, dtype=np.bool_)  # an unchosen type's learner has nothing to write
     s = first % ring
     for _ in range(first, upto + 1):
         for k in range(n_k):
-            live[k] = live[k] or ring_g[s, k] != 0.0
+            live[k] = live[k] or ring_g[k, s] != 0.0
         s = s + 1 if s + 1 < ring else 0
     running = np.zeros(n_k)
     s = first % ring
@@ -322,14 +336,14 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, e
         pairs_old, pairs_new = ev_old[singles_end:end], ev_new[singles_end:end]
         for k in range(n_k):
             if live[k]:
-                running[k] += ring_c[s, k] * ring_g[s, k]
+                running[k] += ring_c[k, s] * ring_g[k, s]
                 if running[k] != 0.0:
                     telescope(w[:, k], singles_old, singles_new, running[k] * cw[k, 1])
                     telescope(w[:, k], pairs_old, pairs_new, running[k] * cw[k, 2])
         s = s + 1 if s + 1 < ring else 0
     for k in range(n_k):
         if live[k]:
-            running[k] += ring_c[last_slot, k] * ring_g[last_slot, k]
+            running[k] += ring_c[k, last_slot] * ring_g[k, last_slot]
     for k in range(n_k):
         if live[k]:
             w_k = w[:, k]
