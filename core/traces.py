@@ -66,7 +66,7 @@ class History(NamedTuple):
     # float64[3, ring]: per class, tilings where that state shares the current tile (whole
     # numbers, kept as floats for the products that use them)
     count: np.ndarray
-    var_count: np.ndarray  # int64[d, ring]: per variable, offsets where that state shares its tile
+    var_count: np.ndarray  # int32[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
     changed: np.ndarray  # FEATURE[n_active]: the positions whose tile changed at the last move
     old: np.ndarray  # FEATURE[n_active]: their features before it
@@ -101,7 +101,7 @@ def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) ->
     cap = (ring + 1) * n_active
     return History(np.zeros((ring, n_active), dtype=FEATURE), np.zeros((sizes[1], ring), dtype=FEATURE),
                    np.zeros((3, ring)),
-                   np.zeros((n_vars, ring), dtype=np.int64),
+                   np.zeros((n_vars, ring), dtype=np.int32),
                    sizes.astype(np.int64), np.zeros(n_active, dtype=FEATURE),
                    np.zeros(n_active, dtype=FEATURE),
                    np.zeros(cap, dtype=FEATURE), np.zeros(cap, dtype=FEATURE),
