@@ -1,0 +1,105 @@
+"""Instructions and L1 data-cache misses per step of a trial, counted by valgrind's callgrind.
+
+    .venv/bin/python bench/count_core.py [ENV ALGORITHM] [--seed S] [--steps N] [--core DIR]
+
+Times on a shared machine move by 5-10 % from run to run; callgrind's counts are the same for
+the same code and inputs whatever else the machine is doing, so they tell a 2 % change apart.
+They are not times: a change that saves instructions can still cost cache misses (both are
+printed), so confirm a gain with the benchmark, side by side.  The trial runs at the thesis'
+trace decays (as in bench_core.py) in a child under callgrind, which compiles (or loads its
+cache) uninstrumented and is then counted over two trials of the same seed, N and 2N steps
+long: their difference is the cost of N steps, without the set-up.  ``--core DIR`` counts
+another copy of the package (DIR holds its ``core/``), e.g. the last commit's, from
+``git archive HEAD core | tar -x -C DIR``.  Needs valgrind (callgrind_control).
+"""
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+EVENTS = ("Ir", "D1mr", "D1mw")
+
+
+def child(env: str, algorithm: str, seed: int, steps: int, signals: Path) -> None:
+    """Warm up, then run the two counted trials, each after its 'go' signal."""
+    import core  # the one --core names: it comes first on PYTHONPATH
+    from bench.bench_core import thesis_params
+
+    core.run_trial(env, algorithm, thesis_params(env), 10, seed, 1)
+    for length in (steps, 2 * steps):
+        signal_and_wait(signals, f"ready-{length}", f"go-{length}")
+        core.run_trial(env, algorithm, thesis_params(env), length, seed, 1)
+    signal_and_wait(signals, "finished", "exit")  # the interpreter's exit is not counted
+
+
+def signal_and_wait(signals: Path, signal: str, answer: str) -> None:
+    (signals / signal).touch()
+    while not (signals / answer).exists():
+        time.sleep(0.05)
+
+
+def totals(dump: Path) -> dict[str, int]:
+    """The event totals of a callgrind dump file."""
+    header = re.search(r"^events: (.*)$", dump.read_text(), re.M)
+    summary = re.search(r"^(?:summary|totals): (.*)$", dump.read_text(), re.M)
+    if not header or not summary:
+        raise SystemExit(f"no totals in {dump}")
+    return dict(zip(header.group(1).split(), map(int, summary.group(1).split()), strict=False))
+
+
+def wait_for(path: Path, process: subprocess.Popen) -> None:  # type: ignore[type-arg]
+    while not path.exists():
+        if process.poll() is not None:
+            raise SystemExit(f"the counted process ended early (exit {process.returncode})")
+        time.sleep(0.2)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("env", nargs="?", default="mountaincar")
+    parser.add_argument("algorithm", nargs="?", default="ac")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--steps", type=int, default=10_000)
+    parser.add_argument("--core", type=Path, default=ROOT, help="a folder holding the core/ to count")
+    parser.add_argument("--child", type=Path, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        child(args.env, args.algorithm, args.seed, args.steps, args.child)
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        signals = Path(tmp)
+        out = signals / "callgrind.out"
+        env = {**os.environ, "PYTHONPATH": f"{args.core.resolve()}{os.pathsep}{ROOT}"}
+        command = ["valgrind", "--tool=callgrind", "--instr-atstart=no", "--cache-sim=yes",
+                   f"--callgrind-out-file={out}", sys.executable, __file__, args.env, args.algorithm,
+                   "--seed", str(args.seed), "--steps", str(args.steps), "--child", str(signals)]
+        process = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        control = ["callgrind_control", str(process.pid)]
+        wait_for(signals / f"ready-{args.steps}", process)
+        subprocess.run([*control, "--instr=on"], check=True, capture_output=True)
+        for signal, answer in ((f"ready-{args.steps}", f"go-{args.steps}"),
+                               (f"ready-{2 * args.steps}", f"go-{2 * args.steps}"), ("finished", "exit")):
+            wait_for(signals / signal, process)
+            if answer != f"go-{args.steps}":  # a trial is over: its counts
+                subprocess.run([*control, "--dump"], check=True, capture_output=True)
+            subprocess.run([*control, "--zero"], check=True, capture_output=True)
+            (signals / answer).touch()
+        if process.wait() != 0:
+            raise SystemExit(f"the counted process failed (exit {process.returncode})")
+        dumps = sorted(signals.glob("callgrind.out.*"), key=lambda p: int(p.suffix[1:]))
+        if len(dumps) != 2:
+            raise SystemExit(f"callgrind wrote {len(dumps)} dumps, not one per trial")
+        counts = [totals(dump) for dump in dumps]
+        per_step = {e: (counts[1].get(e, 0) - counts[0].get(e, 0)) / args.steps for e in EVENTS}
+        print(f"{args.env} {args.algorithm} seed {args.seed}, core from {args.core}: "
+              + ", ".join(f"{per_step[e]:,.0f} {e}" for e in EVENTS) + " per step")
+
+
+if __name__ == "__main__":
+    main()
