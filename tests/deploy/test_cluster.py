@@ -41,7 +41,10 @@ def stop(proc):
 def alive_nodes(address):
     code = ("import ray; ray.init(address='%s', log_to_driver=False);"
             "print(sum(1 for n in ray.nodes() if n['Alive']))" % address)
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    try:
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:  # no head answering yet
+        return 0
     return int(out.stdout.strip().splitlines()[-1]) if out.returncode == 0 else 0
 
 
@@ -55,12 +58,16 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
     head = ray_node("--head", f"--port={port}", "--include-dashboard=false")
     second = service = worker = None
     try:
-        time.sleep(3)
-        second = ray_node(f"--address={address}")
         # generous: Ray's first start in a new virtual environment compiles its bytecode
         deadline = time.monotonic() + 240
+        while alive_nodes(address) < 1:  # the head first: a node started before it is up gives up
+            assert time.monotonic() < deadline, "the head node did not start"
+            time.sleep(1)
+        second = ray_node(f"--address={address}")
         while alive_nodes(address) < 2:
             assert time.monotonic() < deadline, "the second node did not join"
+            if second.poll() is not None:  # it gave up all the same (a slow head): start it again
+                second = ray_node(f"--address={address}")
             time.sleep(1)
         api_port = free_port()
         env = {**os.environ, "MLSWEEP_DB": pg_database, "MLSWEEP_LEASE_SECONDS": "30",
