@@ -125,8 +125,11 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
     with the changed cells and positions, not with the active count.  ``moved``
     (int64[d, k]) and ``n_moved`` (int64[d]) are scratch: each variable's changed offsets."""
     d = cell.shape[0]
-    m = 0
-    pos = 1
+    # positions and counts unsigned: numba tests every signed index for Python's a[-1]
+    step = np.uint64(k)
+    one = np.uint64(1)
+    m = np.uint64(0)
+    pos = np.uint64(1)
     base = 1
     for i in range(d):
         n = tiles[i] + 1
@@ -135,11 +138,12 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
             if cell_new[i, o] != cell[i, o]:
                 moved[i, n_moved[i]] = o
                 n_moved[i] += 1
-                changed[m] = pos + o
-                old[m] = idx[pos + o]
-                idx[pos + o] = base + cell_new[i, o] * k + o
-                m += 1
-        pos += k
+                at = pos + np.uint64(o)
+                changed[m] = at
+                old[m] = idx[at]
+                idx[at] = base + cell_new[i, o] * k + o
+                m += one
+        pos += step
         base += k * n
     if m == 0:
         return 0
@@ -152,10 +156,11 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
                 every = cell_new[i, oi] != cell[i, oi]  # every tiling of this row, else j's moved ones
                 for q in range(k if every else n_moved[j]):
                     oj = q if every else moved[j, q]
-                    changed[m] = pos + oj
-                    old[m] = idx[pos + oj]
-                    idx[pos + oj] = row + cell_new[j, oj] * k + oj
-                    m += 1
-                pos += k
+                    at = pos + np.uint64(oj)
+                    changed[m] = at
+                    old[m] = idx[at]
+                    idx[at] = row + cell_new[j, oj] * k + oj
+                    m += one
+                pos += step
             base += k * k * block
-    return m
+    return np.int64(m)
