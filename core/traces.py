@@ -128,22 +128,30 @@ def committed_values(w, cw, sizes, idx, out):
     for k in range(w.shape[1]):
         w_k = w[:, k]
         total = 0.0
-        i = 0
+        start = 0
         for cls in range(3):
-            end = i + sizes[cls]
-            # four running sums in a fixed order: fast, and the same on every machine
-            a0 = a1 = a2 = a3 = 0.0
-            while i + 4 <= end:
-                a0 += w_k[idx[i]]
-                a1 += w_k[idx[i + 1]]
-                a2 += w_k[idx[i + 2]]
-                a3 += w_k[idx[i + 3]]
-                i += 4
-            while i < end:
-                a0 += w_k[idx[i]]
-                i += 1
-            total += cw[k, cls] * ((a0 + a1) + (a2 + a3))
+            total += cw[k, cls] * class_sum(w_k, idx[start:start + sizes[cls]])
+            start += sizes[cls]
         out[k] = total
+
+
+@njit(cache=True)
+def class_sum(w_k, features):
+    """sum of w_k over ``features``, in four running sums in a fixed order: fast, and the
+    same on every machine."""
+    a0 = a1 = a2 = a3 = 0.0
+    n = features.shape[0]
+    i = 0
+    while i + 4 <= n:
+        a0 += w_k[features[i]]
+        a1 += w_k[features[i + 1]]
+        a2 += w_k[features[i + 2]]
+        a3 += w_k[features[i + 3]]
+        i += 4
+    while i < n:
+        a0 += w_k[features[i]]
+        i += 1
+    return (a0 + a1) + (a2 + a3)
 
 
 @njit(cache=True)
@@ -270,8 +278,9 @@ def store_state(ring_idx, ring_single, sizes, slot, idx):
     """Keep the active features ``idx`` as the stored state of column ``slot``."""
     for p in range(idx.shape[0]):
         ring_idx[slot, p] = idx[p]
-    for q in range(ring_single.shape[0]):
-        ring_single[q, slot] = idx[sizes[0] + q]
+    singles = idx[sizes[0]:sizes[0] + ring_single.shape[0]]
+    for q in range(singles.shape[0]):
+        ring_single[q, slot] = singles[q]
 
 
 @njit(cache=True)
@@ -344,16 +353,13 @@ def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, e
     for k in range(n_k):
         if live[k]:
             running[k] += ring_c[k, last_slot] * ring_g[k, last_slot]
+    last = ring_idx[last_slot]
     for k in range(n_k):
         if live[k]:
-            w_k = w[:, k]
-            p = 0
+            start = 0
             for cls in range(3):
-                add = running[k] * cw[k, cls]
-                end = p + sizes[cls]
-                while p < end:
-                    w_k[ring_idx[last_slot, p]] += add
-                    p += 1
+                add_to(w[:, k], last[start:start + sizes[cls]], running[k] * cw[k, cls])
+                start += sizes[cls]
     done[0] = upto
 
 
@@ -363,3 +369,9 @@ def telescope(w_k, old, new, add):
     for q in range(old.shape[0]):
         w_k[old[q]] += add
         w_k[new[q]] -= add
+
+
+@njit(cache=True)
+def add_to(w_k, features, add):
+    for q in range(features.shape[0]):
+        w_k[features[q]] += add
