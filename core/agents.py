@@ -210,16 +210,14 @@ def run_agent(
             nxt = env_reset(env, env_rng, env_params)
         tile_cells(nxt, low, high, width, tiles, offsets, cell_next)
         m = changed_positions(cell, cell_next, tiles, offsets, idx, changed, old, moved, n_moved)
-        move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n,
-                ev_singles, ev_next, t, idx, m)
+        start, n_singles = move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new,
+                                   ev_start, ev_n, ev_singles, ev_next, t, idx, m)
         refresh_overlaps(c_cw2, count, c_overlap)
         refresh_overlaps(a_cw2, count, a_overlap)
         if 2 * m > n_active:  # a reset: summing afresh is cheaper
             committed_values(c_w, c_cw, sizes, idx, c_comm_next)
             committed_values(a_w, a_cw, sizes, idx, a_comm_next)
         else:
-            run = t % ring_idx.shape[0]
-            start, n_singles = ev_start[run], ev_singles[run]
             moved_committed_values(c_w, c_cw, ev_old, ev_new, start, n_singles, m, c_comm, c_comm_next)
             moved_committed_values(a_w, a_cw, ev_old, ev_new, start, n_singles, m, a_comm, a_comm_next)
         for k in range(n_c):

@@ -225,7 +225,8 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old
 
     A pair tiling matches where both its variables' tiles match, so the pair count is
     sum_{i<j} m_i m_j over the per-variable counts m_i: only the changed single
-    positions are looked up in the stored states, not the many pairs they drag along."""
+    positions are looked up in the stored states, not the many pairs they drag along.
+    Returns where the run of changes starts in the log and how many are at singles."""
     ring = ring_idx.shape[0]
     slot_t = t % ring
     start = ev_next[0]
@@ -271,6 +272,7 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old
     store_state(ring_idx, ring_single, sizes, nxt, idx)
     # the new state matches itself everywhere (it is the current state from now on)
     start_column(count, var_count, sizes, nxt)
+    return start, n_singles
 
 
 @njit(cache=True)
