@@ -5,7 +5,9 @@
 Times on a shared machine move by 5-10 % from run to run; callgrind's counts are the same for
 the same code and inputs whatever else the machine is doing, so they tell a 2 % change apart.
 They are not times: a change that saves instructions can still cost cache misses (both are
-printed), so confirm a gain with the benchmark, side by side.  The trial runs at the thesis'
+printed), and an atomic operation counts as one instruction but takes ~20 cycles, so the
+calls of numba's reference counting (NRT_incref/NRT_decref, atomic) are printed too (see
+core/compiled.py).  Confirm a gain with the benchmark, side by side.  The trial runs at the thesis'
 trace decays (as in bench_core.py) in a child under callgrind, which compiles (or loads its
 cache) uninstrumented and is then counted over two trials of the same seed, N and 2N steps
 long: their difference is the cost of N steps, without the set-up.  ``--core DIR`` counts
@@ -24,6 +26,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 EVENTS = ("Ir", "D1mr", "D1mw")
+REFCOUNTS = ("NRT_incref", "NRT_decref")
 
 
 def child(env: str, algorithm: str, seed: int, steps: int, signals: Path) -> None:
@@ -32,6 +35,10 @@ def child(env: str, algorithm: str, seed: int, steps: int, signals: Path) -> Non
     from bench.bench_core import thesis_params
 
     core.run_trial(env, algorithm, thesis_params(env), 10, seed, 1)
+    from numba.core.runtime import nrt
+
+    (signals / "refcount-addresses").write_text(
+        " ".join(f"{nrt.rtsys.library.get_pointer_to_function(f):x}" for f in REFCOUNTS))
     for length in (steps, 2 * steps):
         signal_and_wait(signals, f"ready-{length}", f"go-{length}")
         core.run_trial(env, algorithm, thesis_params(env), length, seed, 1)
@@ -51,6 +58,23 @@ def totals(dump: Path) -> dict[str, int]:
     if not header or not summary:
         raise SystemExit(f"no totals in {dump}")
     return dict(zip(header.group(1).split(), map(int, summary.group(1).split()), strict=False))
+
+
+def calls_to(dump: Path, addresses: set[str]) -> int:
+    """Calls counted in a callgrind dump to the functions at ``addresses`` (hex, no 0x)
+    -- numba's compiled code has no symbols, so callgrind names it by address."""
+    names: dict[str, str] = {}
+    target = ""
+    total = 0
+    for line in dump.read_text().splitlines():
+        if m := re.match(r"c?fn=\((\d+)\)(?: (.*))?$", line):
+            if m.group(2):
+                names[m.group(1)] = m.group(2)
+            if line.startswith("cfn="):
+                target = names.get(m.group(1), "").removeprefix("0x").lstrip("0")
+        elif line.startswith("calls=") and target in addresses:
+            total += int(line.split("=")[1].split()[0])
+    return total
 
 
 def wait_for(path: Path, process: subprocess.Popen) -> None:  # type: ignore[type-arg]
@@ -97,8 +121,11 @@ def main() -> None:
             raise SystemExit(f"callgrind wrote {len(dumps)} dumps, not one per trial")
         counts = [totals(dump) for dump in dumps]
         per_step = {e: (counts[1].get(e, 0) - counts[0].get(e, 0)) / args.steps for e in EVENTS}
+        addresses = set((signals / "refcount-addresses").read_text().split())
+        refcounts = (calls_to(dumps[1], addresses) - calls_to(dumps[0], addresses)) / args.steps
         print(f"{args.env} {args.algorithm} seed {args.seed}, core from {args.core}: "
-              + ", ".join(f"{per_step[e]:,.0f} {e}" for e in EVENTS) + " per step")
+              + ", ".join(f"{per_step[e]:,.0f} {e}" for e in EVENTS)
+              + f", {refcounts:,.1f} atomic reference counts per step")
 
 
 if __name__ == "__main__":

@@ -18,8 +18,8 @@ draws only for start states.
 import math
 
 import numpy as np
-from numba import njit
 
+from core.compiled import compiled
 from core.envs.cartpole import cartpole_reset, cartpole_step
 from core.envs.mountaincar import mountaincar_reset, mountaincar_step
 from core.policy import (
@@ -48,28 +48,22 @@ CATV = 0
 DOUBLE_AC = 1
 
 
-@njit(cache=True)
+@compiled
 def open_uniform(rng):
     """A uniform in (0, 1): NumPy's [0, 1) double with 0 moved to 2^-54."""
     u = rng.random()
     return u if u > 0.0 else 2.0**-54
 
 
-@njit(cache=True)
-def env_step(env, state, action, env_params):
+@compiled
+def env_reset(env, rng, env_params, state):
     if env == 0:
-        return cartpole_step(state, action, env_params)
-    return mountaincar_step(state, action, env_params)
+        cartpole_reset(rng, env_params, state)
+    else:
+        mountaincar_reset(rng, env_params, state)
 
 
-@njit(cache=True)
-def env_reset(env, rng, env_params):
-    if env == 0:
-        return cartpole_reset(rng, env_params)
-    return mountaincar_reset(rng, env_params)
-
-
-@njit(cache=True)
+@compiled
 def choose_greedy_type(values, n, epsilon, greedy_first, rng):
     """Epsilon-greedy over the type values values[:n], ties broken uniformly at random;
     with ``greedy_first`` the greedy type is always 0, as in the thesis' code."""
@@ -95,7 +89,7 @@ def choose_greedy_type(values, n, epsilon, greedy_first, rng):
     return n - 1
 
 
-@njit(cache=True)
+@compiled
 def softmax(prefs, first, out):
     """out = softmax(prefs[first:first + len(out)])."""
     n = out.shape[0]
@@ -110,7 +104,7 @@ def softmax(prefs, first, out):
         out[d] /= total
 
 
-@njit(cache=True)
+@compiled
 def choose_softmax_type(probs, u):
     acc = 0.0
     for d in range(probs.shape[0] - 1):
@@ -120,7 +114,7 @@ def choose_softmax_type(probs, u):
     return probs.shape[0] - 1
 
 
-@njit(cache=True)
+@compiled
 def run_agent(
     env, env_params, algorithm, n_types, truncated, reset_zero, variance_scaling,
     alphas, epsilon, greedy_first,
@@ -168,7 +162,8 @@ def run_agent(
     cell_next = np.empty_like(cell)
     moved = np.empty_like(cell)
     n_moved = np.empty(low.shape[0], dtype=np.int64)
-    state = env_reset(env, env_rng, env_params)
+    state = np.empty(low.shape[0])  # stepped in place
+    env_reset(env, env_rng, env_params, state)
     tile_indices_into(state, low, high, width, tiles, offsets, idx, cell)
     store_state(ring_idx, ring_single, sizes, 0, idx)
     start_column(count, var_count, sizes, 0)
@@ -204,11 +199,16 @@ def run_agent(
             record[t, 0] = d
             record[t, 1] = action
 
-        nxt, reward, terminal = env_step(env, state, action, env_params)
+        # the dispatch here, not in a function: one that calls either kernel makes numba count
+        # references to its arrays (core/compiled.py)
+        if env == 0:
+            reward, terminal = cartpole_step(state, action, env_params)
+        else:
+            reward, terminal = mountaincar_step(state, action, env_params)
         if terminal:
             events += 1
-            nxt = env_reset(env, env_rng, env_params)
-        tile_cells(nxt, low, high, width, tiles, offsets, cell_next)
+            env_reset(env, env_rng, env_params, state)
+        tile_cells(state, low, high, width, tiles, offsets, cell_next)
         m = changed_positions(cell, cell_next, tiles, offsets, idx, changed, old, moved, n_moved)
         start, n_singles = move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new,
                                    ev_start, ev_n, ev_singles, ev_next, t, idx, m)
@@ -277,8 +277,8 @@ def run_agent(
         while next_point < curve_points and (next_point + 1) * steps // curve_points == t + 1:
             curve[next_point] = total / (t + 1)
             next_point += 1
-        state = nxt
-        cell, cell_next = cell_next, cell
-        c_comm, c_comm_next = c_comm_next, c_comm
-        a_comm, a_comm_next = a_comm_next, a_comm
+        # copies, not swaps: a swap of two arrays costs numba four atomic reference counts
+        cell[:, :] = cell_next
+        c_comm[:] = c_comm_next
+        a_comm[:] = a_comm_next
     return total, events, curve

@@ -29,8 +29,8 @@ from collections.abc import Mapping
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from core.compiled import compiled
 from core.params import tile_variables
 
 
@@ -86,14 +86,14 @@ def make_tile_coder(env: str, resolved: Mapping[str, Any]) -> TileCoder:
                      class_sizes(len(variables), k), weights)
 
 
-@njit(cache=True)
+@compiled
 def tile_indices(state, low, high, width, tiles, k, out):
     """Write the active feature indices of ``state`` into ``out`` (int32[n_active])."""
     cell = np.empty((state.shape[0], k), dtype=np.int64)
     tile_indices_into(state, low, high, width, tiles, k, out, cell)
 
 
-@njit(cache=True)
+@compiled
 def tile_indices_into(state, low, high, width, tiles, k, out, cell):
     """``tile_indices`` with the scratch array ``cell`` (int64[d, k]) given."""
     tile_cells(state, low, high, width, tiles, k, cell)
@@ -104,7 +104,7 @@ def tile_indices_into(state, low, high, width, tiles, k, out, cell):
                       np.empty(n, dtype=out.dtype), np.empty_like(cell), np.empty(cell.shape[0], dtype=np.int64))
 
 
-@njit(cache=True)
+@compiled
 def tile_cells(state, low, high, width, tiles, k, cell):
     """cell[i, o] = the cell of variable ``i`` in its tilings at offset ``o``."""
     for i in range(state.shape[0]):
@@ -115,7 +115,7 @@ def tile_cells(state, low, high, width, tiles, k, cell):
             cell[i, o] = min(max(c, 0), tiles[i])
 
 
-@njit(cache=True)
+@compiled
 def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_moved):
     """Move ``idx`` (the active features of the state with cells ``cell``) to the state
     with cells ``cell_new``; returns m, with the changed positions, ascending, in

@@ -42,7 +42,8 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+
+from core.compiled import compiled, inlined
 
 COMMIT_EVERY = 16
 # features and positions, stored unsigned: numba adds a test for a negative index (Python's
@@ -122,39 +123,40 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
                  lam ** np.arange(length - 1, -1, -1, dtype=np.float64), np.full(1, -1, dtype=np.int64))
 
 
-@njit(cache=True)
+@compiled
 def committed_values(w, cw, sizes, idx, out):
     """out[k] = w_k . x(s) over the committed weights."""
     for k in range(w.shape[1]):
-        w_k = w[:, k]
         total = 0.0
-        start = 0
+        start = np.uint64(0)
         for cls in range(3):
-            total += cw[k, cls] * class_sum(w_k, idx[start:start + sizes[cls]])
-            start += sizes[cls]
+            end = start + np.uint64(sizes[cls])
+            total += cw[k, cls] * class_sum(w, k, idx, start, end)
+            start = end
         out[k] = total
 
 
-@njit(cache=True)
-def class_sum(w_k, features):
-    """sum of w_k over ``features``, in four running sums in a fixed order: fast, and the
-    same on every machine."""
+@inlined
+def class_sum(w, k, features, start, end):
+    """sum of learner k's weights over ``features[start:end]``, in four running sums in a
+    fixed order: fast, and the same on every machine.  Positions unsigned (np.uint64):
+    numba tests a signed index for Python's a[-1]."""
+    one, four = np.uint64(1), np.uint64(4)
     a0 = a1 = a2 = a3 = 0.0
-    n = features.shape[0]
-    i = 0
-    while i + 4 <= n:
-        a0 += w_k[features[i]]
-        a1 += w_k[features[i + 1]]
-        a2 += w_k[features[i + 2]]
-        a3 += w_k[features[i + 3]]
-        i += 4
-    while i < n:
-        a0 += w_k[features[i]]
-        i += 1
+    i = start
+    while i + four <= end:
+        a0 += w[features[i], k]
+        a1 += w[features[i + one], k]
+        a2 += w[features[i + one + one], k]
+        a3 += w[features[i + four - one], k]
+        i += four
+    while i < end:
+        a0 += w[features[i], k]
+        i += one
     return (a0 + a1) + (a2 + a3)
 
 
-@njit(cache=True)
+@compiled
 def moved_committed_values(w, cw, ev_old, ev_new, start, n_singles, m, values, out):
     """out = committed values at the new state, from ``values`` at the old one, whose
     features differ by the logged run of m changes from ``start`` (w unchanged)."""
@@ -166,7 +168,7 @@ def moved_committed_values(w, cw, ev_old, ev_new, start, n_singles, m, values, o
         out[k] = moved_sum(w[:, k], pairs_old, pairs_new, cw[k, 2], total)
 
 
-@njit(cache=True)
+@compiled
 def moved_sum(w_k, old, new, weight, total):
     """``total`` plus one learner's change of value over the changes old -> new of one class."""
     for q in range(old.shape[0]):
@@ -174,7 +176,7 @@ def moved_sum(w_k, old, new, weight, total):
     return total
 
 
-@njit(cache=True)
+@compiled
 def ring_runs(first, last, ring):
     """The slots of steps first..last (at most ``ring`` of them) as two runs: a..a_end, 0..b_end."""
     n = last - first + 1
@@ -183,7 +185,7 @@ def ring_runs(first, last, ring):
     return a, a_end, n - (a_end - a)
 
 
-@njit(cache=True)
+@compiled
 def add_pending(ring_g, ring_c, overlap, first, last, out):
     """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the uncommitted vectors' share."""
     first = max(first, 0)
@@ -196,7 +198,7 @@ def add_pending(ring_g, ring_c, overlap, first, last, out):
         out[k] = pending_sum(g[:b_end], c[:b_end], o[:b_end], total)
 
 
-@njit(cache=True)
+@compiled
 def pending_sum(g, c, overlap, total):
     """``total`` plus one learner's sum of c_j g_j x(s_j).x(s) over a run of slots."""
     for i in range(g.shape[0]):
@@ -205,7 +207,7 @@ def pending_sum(g, c, overlap, total):
     return total
 
 
-@njit(cache=True)
+@compiled
 def refresh_overlaps(cw2, count, overlap):
     """overlap[k, j] = x(s_j).x(s) = sum over classes of weight^2 x matching tilings."""
     bias, singles, pairs = count[0], count[1], count[2]
@@ -216,7 +218,7 @@ def refresh_overlaps(cw2, count, overlap):
             overlap_k[slot] = w_bias * bias[slot] + w_single * singles[slot] + w_pair * pairs[slot]
 
 
-@njit(cache=True)
+@compiled
 def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n, ev_singles,
             ev_next, t, idx, m):
     """Store the state of step t+1 (active features ``idx``, reached by changing the m
@@ -248,26 +250,26 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old
         new = idx[p]
         row = (p - sizes[0]) // k
         # over all columns at once: a stale column's counts are reset before use
-        stored = ring_single[p - sizes[0]]
+        sp = p - sizes[0]
         for slot in range(ring):
-            f = stored[slot]
+            f = ring_single[sp, slot]
             var_count[row, slot] += (1 if f == new else 0) - (1 if f == was else 0)
         n_singles += 1
     ev_singles[slot_t] = n_singles
     if m > 0:
         # singles sum_i m_i, pairs ((sum_i m_i)^2 - sum_i m_i^2) / 2: whole numbers, exact as
-        # floats; variable by variable, so that the loops over the stored states vectorize
-        singles = count[1]
-        pairs = count[2]  # the squares' sum, until the last loop
-        singles[:] = 0.0
-        pairs[:] = 0.0
+        # floats; variable by variable, so that the loops over the stored states vectorize.
+        # Rows by index, not as views: views made in a branch keep numba counting references
+        for slot in range(ring):
+            count[1, slot] = 0.0
+            count[2, slot] = 0.0  # the squares' sum, until the last loop
         for i in range(n_vars):
             for slot in range(ring):
                 c = float(var_count[i, slot])
-                singles[slot] += c
-                pairs[slot] += c * c
+                count[1, slot] += c
+                count[2, slot] += c * c
         for slot in range(ring):
-            pairs[slot] = (singles[slot] * singles[slot] - pairs[slot]) * 0.5
+            count[2, slot] = (count[1, slot] * count[1, slot] - count[2, slot]) * 0.5
     nxt = (t + 1) % ring
     store_state(ring_idx, ring_single, sizes, nxt, idx)
     # the new state matches itself everywhere (it is the current state from now on)
@@ -275,7 +277,7 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old
     return start, n_singles
 
 
-@njit(cache=True)
+@inlined
 def store_state(ring_idx, ring_single, sizes, slot, idx):
     """Keep the active features ``idx`` as the stored state of column ``slot``."""
     for p in range(idx.shape[0]):
@@ -285,7 +287,7 @@ def store_state(ring_idx, ring_single, sizes, slot, idx):
         ring_single[q, slot] = singles[q]
 
 
-@njit(cache=True)
+@inlined
 def start_column(count, var_count, sizes, slot):
     """The counts of the state in column ``slot`` when it is the current state: all match."""
     for cls in range(3):
@@ -294,7 +296,7 @@ def start_column(count, var_count, sizes, slot):
         var_count[i, slot] = sizes[1] // var_count.shape[0]
 
 
-@njit(cache=True)
+@compiled
 def step_group(ring_g, ring_c, pw, t, g, step):
     """Push v_t = g_k x(s_t) (its features are the history's column t) and apply
     w_k += step_k z_t, by adding step_k lambda^(t-j) to the c of each vector j in the trace."""
@@ -312,68 +314,69 @@ def step_group(ring_g, ring_c, pw, t, g, step):
         add_decayed(ring_c[k, :b_end], decay[split:], step[k])
 
 
-@njit(cache=True)
+@compiled
 def add_decayed(c, decay, step):
     for i in range(c.shape[0]):
         c[i] += step * decay[i]
 
 
-@njit(cache=True)
+@compiled
 def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, ev_start, ev_n, ev_singles, upto):
     """Write the vectors done[0]+1 .. upto (their L steps over) into w, by telescoping.
 
     Each learner's additions come in the order of the logged changes; learners write
-    disjoint entries, so a move's run is written learner by learner."""
+    disjoint entries, so each learner's are written on their own."""
+    # no early return when upto < first (nothing is pushed then): with one, numba counts
+    # every array argument, on each call, by atomic operations
     first = done[0] + 1
-    if upto < first:
-        return
     ring = ring_g.shape[1]
-    n_k = w.shape[1]
     last_slot = upto % ring
-    live = np.zeros(n_k, dtype=np.bool_)  # an unchosen type's learner has nothing to write
-    s = first % ring
-    for _ in range(first, upto + 1):
-        for k in range(n_k):
-            live[k] = live[k] or ring_g[k, s] != 0.0
-        s = s + 1 if s + 1 < ring else 0
-    running = np.zeros(n_k)
-    s = first % ring
-    for _ in range(first, upto):
-        start = ev_start[s]
-        singles_end = start + ev_singles[s]
-        end = start + ev_n[s]
-        # runs as views from 0: numba tests a signed index for Python's a[-1], not one from range(n)
-        singles_old, singles_new = ev_old[start:singles_end], ev_new[start:singles_end]
-        pairs_old, pairs_new = ev_old[singles_end:end], ev_new[singles_end:end]
-        for k in range(n_k):
-            if live[k]:
-                running[k] += ring_c[k, s] * ring_g[k, s]
-                if running[k] != 0.0:
-                    telescope(w[:, k], singles_old, singles_new, running[k] * cw[k, 1])
-                    telescope(w[:, k], pairs_old, pairs_new, running[k] * cw[k, 2])
-        s = s + 1 if s + 1 < ring else 0
-    for k in range(n_k):
-        if live[k]:
-            running[k] += ring_c[k, last_slot] * ring_g[k, last_slot]
     last = ring_idx[last_slot]
-    for k in range(n_k):
-        if live[k]:
-            start = 0
-            for cls in range(3):
-                add_to(w[:, k], last[start:start + sizes[cls]], running[k] * cw[k, cls])
-                start += sizes[cls]
-    done[0] = upto
+    for k in range(w.shape[1]):
+        if not any_pushed(ring_g, k, first, upto):
+            continue  # an unchosen type's learner has nothing to write
+        running = 0.0
+        s = first % ring
+        for _ in range(first, upto):
+            running += ring_c[k, s] * ring_g[k, s]
+            if running != 0.0:
+                # positions unsigned: numba tests a signed index for Python's a[-1]
+                start = np.uint64(ev_start[s])
+                singles_end = start + np.uint64(ev_singles[s])
+                telescope(w, k, ev_old, ev_new, start, singles_end, running * cw[k, 1])
+                telescope(w, k, ev_old, ev_new, singles_end, start + np.uint64(ev_n[s]), running * cw[k, 2])
+            s = s + 1 if s + 1 < ring else 0
+        running += ring_c[k, last_slot] * ring_g[k, last_slot]
+        start = np.uint64(0)
+        for cls in range(3):
+            end = start + np.uint64(sizes[cls])
+            add_to(w, k, last, start, end, running * cw[k, cls])
+            start = end
+    done[0] = max(done[0], upto)
 
 
-@njit(cache=True)
-def telescope(w_k, old, new, add):
-    """One learner's share of a run of changes: ``add`` to each old tile, ``-add`` to each new one."""
-    for q in range(old.shape[0]):
-        w_k[old[q]] += add
-        w_k[new[q]] -= add
+@compiled
+def any_pushed(ring_g, k, first, last):
+    """Whether learner k pushed a vector with g != 0 at any step first..last."""
+    ring = ring_g.shape[1]
+    s = first % ring
+    for _ in range(first, last + 1):
+        if ring_g[k, s] != 0.0:
+            return True
+        s = s + 1 if s + 1 < ring else 0
+    return False
 
 
-@njit(cache=True)
-def add_to(w_k, features, add):
-    for q in range(features.shape[0]):
-        w_k[features[q]] += add
+@compiled
+def telescope(w, k, old, new, start, end, add):
+    """Learner k's share of the run of changes start..end: ``add`` to each old tile, ``-add``
+    to each new one."""
+    for q in range(start, end):
+        w[old[q], k] += add
+        w[new[q], k] -= add
+
+
+@compiled
+def add_to(w, k, features, start, end, add):
+    for q in range(start, end):
+        w[features[q], k] += add

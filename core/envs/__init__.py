@@ -31,7 +31,8 @@ def step(
 ) -> tuple[np.ndarray, float, bool]:
     """One step of the dynamics, without the reset: ``(next_state, reward, terminal)``."""
     p = env_param_array(env, params)
-    nxt, reward, terminal = STEPS[env](np.asarray(state, dtype=np.float64), float(action), p)
+    nxt = np.array(state, dtype=np.float64)  # a copy: the kernels step in place
+    reward, terminal = STEPS[env](nxt, float(action), p)
     return nxt, float(reward), bool(terminal)
 
 

@@ -17,8 +17,7 @@ Source: gymnasium/envs/classic_control/cartpole.py.
 import math
 from typing import NamedTuple
 
-import numpy as np
-from numba import njit
+from core.compiled import compiled
 
 
 class CartPoleParams(NamedTuple):
@@ -36,9 +35,10 @@ class CartPoleParams(NamedTuple):
 STATE_NAMES = ("x", "x_dot", "theta", "theta_dot")
 
 
-@njit(cache=True)
+@compiled
 def cartpole_step(state, action, p):
-    """One Euler step from ``state`` (read-only) into a new array; returns (next, reward, terminal)."""
+    """One Euler step of ``state``, in place (a trial allocates nothing per step); returns
+    (reward, terminal)."""
     gravity, masscart, masspole, length, tau, force_mag = p[0], p[1], p[2], p[3], p[4], p[5]
     total_mass = masspole + masscart
     polemass_length = masspole * length
@@ -51,21 +51,18 @@ def cartpole_step(state, action, p):
         length * (4.0 / 3.0 - masspole * (costheta * costheta) / total_mass)
     )
     xacc = temp - polemass_length * thetaacc * costheta / total_mass
-    nxt = np.empty(4)
-    nxt[0] = x + tau * x_dot
-    nxt[1] = x_dot + tau * xacc
-    nxt[2] = theta + tau * theta_dot
-    nxt[3] = theta_dot + tau * thetaacc
+    state[0] = x + tau * x_dot
+    state[1] = x_dot + tau * xacc
+    state[2] = theta + tau * theta_dot
+    state[3] = theta_dot + tau * thetaacc
     terminal = (
-        nxt[0] < -p[6] or nxt[0] > p[6] or nxt[2] < -p[7] or nxt[2] > p[7]
+        state[0] < -p[6] or state[0] > p[6] or state[2] < -p[7] or state[2] > p[7]
     )
-    return nxt, (-1.0 if terminal else 0.0), terminal
+    return (-1.0 if terminal else 0.0), terminal
 
 
-@njit(cache=True)
-def cartpole_reset(rng, p):
-    """A start state: every variable uniform in [-start_noise, start_noise] (4 draws)."""
-    s = np.empty(4)
+@compiled
+def cartpole_reset(rng, p, state):
+    """Write a start state into ``state``: every variable uniform in [-start_noise, start_noise] (4 draws)."""
     for i in range(4):
-        s[i] = -p[8] + 2.0 * p[8] * rng.random()
-    return s
+        state[i] = -p[8] + 2.0 * p[8] * rng.random()

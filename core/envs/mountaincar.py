@@ -16,8 +16,7 @@ Source: gymnasium/envs/classic_control/continuous_mountain_car.py.
 import math
 from typing import NamedTuple
 
-import numpy as np
-from numba import njit
+from core.compiled import compiled
 
 
 class MountainCarParams(NamedTuple):
@@ -35,9 +34,9 @@ class MountainCarParams(NamedTuple):
 STATE_NAMES = ("position", "velocity")
 
 
-@njit(cache=True)
+@compiled
 def mountaincar_step(state, action, p):
-    """One step from ``state`` (read-only) into a new array; returns (next, reward, terminal)."""
+    """One step of ``state``, in place (a trial allocates nothing per step); returns (reward, terminal)."""
     power, gravity, max_speed, min_position, max_position = p[0], p[1], p[2], p[3], p[4]
     position, velocity = state[0], state[1]
     force = min(max(action, -1.0), 1.0)
@@ -53,17 +52,14 @@ def mountaincar_step(state, action, p):
         position = min_position
     if position == min_position and velocity < 0:
         velocity = 0.0
-    nxt = np.empty(2)
-    nxt[0] = position
-    nxt[1] = velocity
+    state[0] = position
+    state[1] = velocity
     terminal = position >= p[5] and velocity >= p[6]
-    return nxt, (0.0 if terminal else -1.0), terminal
+    return (0.0 if terminal else -1.0), terminal
 
 
-@njit(cache=True)
-def mountaincar_reset(rng, p):
-    """A start state: position uniform in [start_low, start_high], velocity 0 (1 draw)."""
-    s = np.empty(2)
-    s[0] = p[7] + (p[8] - p[7]) * rng.random()
-    s[1] = 0.0
-    return s
+@compiled
+def mountaincar_reset(rng, p, state):
+    """Write a start state into ``state``: position uniform in [start_low, start_high], velocity 0 (1 draw)."""
+    state[0] = p[7] + (p[8] - p[7]) * rng.random()
+    state[1] = 0.0

@@ -88,7 +88,8 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
         tile_indices(state, coder.low, coder.high, coder.width, coder.tiles, coder.offsets, idx)
         return idx
 
-    state = envs.RESETS[env](env_rng, env_p)
+    state = np.empty(len(coder.low))
+    envs.RESETS[env](env_rng, env_p, state)
     r_bar = total = 0.0
     events = 0
     rewards = np.zeros(steps)
@@ -129,10 +130,11 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
             action = min(max(a, lo), hi)
         record[t] = D, action
 
-        nxt, reward, terminal = envs.STEPS[env](state, action, env_p)
+        nxt = state.copy()
+        reward, terminal = envs.STEPS[env](nxt, action, env_p)
         if terminal:
             events += 1
-            nxt = envs.RESETS[env](env_rng, env_p)
+            envs.RESETS[env](env_rng, env_p, nxt)
         x2 = features(nxt)
         bootstrap = not (terminal and r["reset_value"] == "zero")
         values2 = [c.value(x2) if bootstrap else 0.0 for c in critic]

@@ -1,0 +1,21 @@
+"""How core's array loops are compiled: the numba options the modules share.
+
+numba counts references to arrays with atomic operations (~20 cycles each), and drops a
+function's counting of its array arguments only where its pruning pass can follow every
+path through the function.  With Python's error model every ``%``, ``//`` and division
+adds a path (a ``ZeroDivisionError``); so do an early return, a view made in a branch,
+and a call to a compiled function that LLVM does not inline.  Together they cost a trial
+about 90 atomic operations per step, a third of its time.  So these loops are compiled with
+NumPy's error model -- the same results wherever the divisor is not zero, and every divisor
+here is a count or a validated parameter (a ring size, a number of offsets or of types) --
+and written with one return, views made outside branches, and callees that take arrays
+inlined (``inlined``).  ``bench/count_core.py`` counts the operations per step.
+"""
+
+from numba import njit
+
+OPTIONS = {"cache": True, "error_model": "numpy"}
+
+compiled = njit(**OPTIONS)
+# compiled into each caller, at numba's level
+inlined = njit(**OPTIONS, inline="always")
