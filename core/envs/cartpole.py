@@ -51,13 +51,14 @@ def cartpole_step(state, action, p):
         length * (4.0 / 3.0 - masspole * (costheta * costheta) / total_mass)
     )
     xacc = temp - polemass_length * thetaacc * costheta / total_mass
-    state[0] = x + tau * x_dot
+    x, theta = x + tau * x_dot, theta + tau * theta_dot
+    state[0] = x
     state[1] = x_dot + tau * xacc
-    state[2] = theta + tau * theta_dot
+    state[2] = theta
     state[3] = theta_dot + tau * thetaacc
-    terminal = (
-        state[0] < -p[6] or state[0] > p[6] or state[2] < -p[7] or state[2] > p[7]
-    )
+    # on locals: an array read in the short-circuit test would make numba count references
+    limit_x, limit_theta = p[6], p[7]
+    terminal = x < -limit_x or x > limit_x or theta < -limit_theta or theta > limit_theta
     return (-1.0 if terminal else 0.0), terminal
 
 
