@@ -71,6 +71,7 @@ def child(sweep: str, index: int, steps: int, out: Path) -> None:
         if base is not None:
             for offset, size, name in local:
                 functions[base + offset] = (size, readable(name))
+    functions.update(refcount_functions())
     with open(out / "functions.txt", "w") as f:
         for address, (size, name) in sorted(functions.items()):
             f.write(f"{address} {size} {name}\n")
@@ -79,6 +80,17 @@ def child(sweep: str, index: int, steps: int, out: Path) -> None:
     print(f"{sweep} configuration {index}: {config.algorithm} on {config.env}, {own}", flush=True)
     result = core.run_trial(config.env, config.algorithm, config.params, steps, 0, 10)
     print(f"{steps:,} steps in {result.seconds:.2f} s: {1e6 * result.seconds / steps:.2f} us per step")
+
+
+def refcount_functions() -> dict[int, tuple[int, str]]:
+    """numba's reference counting, NRT_incref and NRT_decref (atomic operations, ~20 cycles
+    each): a library of its own, whose object code numba does not keep, so each is taken to
+    end where the next begins (at most 64 bytes; they are a few instructions long)."""
+    from numba.core.runtime import nrt
+
+    starts = sorted((nrt.rtsys.library.get_pointer_to_function(name), name) for name in ("NRT_incref", "NRT_decref"))
+    ends = [a for a, _ in starts[1:]] + [starts[-1][0] + 64]
+    return {a: (min(end - a, 64), f"numba.{name} (reference counting)") for (a, name), end in zip(starts, ends)}
 
 
 def main() -> None:
