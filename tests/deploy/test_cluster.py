@@ -58,11 +58,14 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_pat
     head = ray_node("--head", f"--port={port}", "--include-dashboard=false")
     second = service = worker = None
     try:
-        # generous: Ray's first start in a new virtual environment compiles its bytecode
-        deadline = time.monotonic() + 240
+        # generous: Ray's first start in a new virtual environment compiles its bytecode, and
+        # a fresh clone's head once took over 4 minutes to answer on this shared machine
+        deadline = time.monotonic() + 600
         while alive_nodes(address) < 1:  # the head first: a node started before it is up gives up
+            assert head.poll() is None, f"the head node exited ({head.returncode})"
             assert time.monotonic() < deadline, "the head node did not start"
             time.sleep(1)
+        deadline = time.monotonic() + 240
         second = ray_node(f"--address={address}")
         while alive_nodes(address) < 2:
             assert time.monotonic() < deadline, "the second node did not join"
