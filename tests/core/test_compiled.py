@@ -1,0 +1,51 @@
+"""No reference counting in the functions a trial runs every step (core/compiled.py).
+
+numba counts array references with atomic operations; before they were pruned from the
+per-step functions they took a third of a trial's time, and an innocent-looking edit (an
+early return, a view made in a branch, a call LLVM does not inline) brings them back
+without changing any result.  The test reads each function's compiled LLVM code, which
+numba shows only for code it has just compiled: so in a fresh process and cache."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+PER_STEP = {
+    "core.tiles": ["tile_cells", "changed_positions"],
+    "core.traces": ["add_pending", "refresh_overlaps", "move_to", "moved_committed_values", "step_group",
+                    "commit_group", "committed_values"],
+    "core.agents": ["open_uniform", "env_reset", "softmax", "choose_softmax_type"],
+    "core.envs.cartpole": ["cartpole_step", "cartpole_reset"],
+    "core.envs.mountaincar": ["mountaincar_step", "mountaincar_reset"],
+}
+
+COUNT = """
+import importlib, json, re, sys
+import core
+for env, algorithm in (("cartpole", "double_ac"), ("mountaincar", "catv")):
+    core.run_trial(env, algorithm, {}, 50, 0, 1)
+found = {}
+for module, names in json.loads(sys.argv[1]).items():
+    for name in names:
+        for ir in getattr(importlib.import_module(module), name).inspect_llvm().values():
+            for body in re.split(r"\\n(?=define )", ir):  # the function's own body, not its callees'
+                head = body.split("\\n", 1)[0]
+                own = f"{len(name)}{name}B" in head and "@_ZN" in head and "cpython" not in head  # no wrappers
+                if head.startswith("define") and own:
+                    key = f"{module}.{name}"
+                    found[key] = found.get(key, 0) + body.count("@NRT_incref(") + body.count("@NRT_decref(")
+print(json.dumps(found))
+"""
+
+
+def test_the_per_step_functions_count_no_references(tmp_path):
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "NUMBA_CACHE_DIR": str(tmp_path)}
+    out = subprocess.run([sys.executable, "-c", COUNT, json.dumps(PER_STEP)], env=env, cwd=tmp_path,
+                         check=True, capture_output=True, text=True)
+    found = json.loads(out.stdout.splitlines()[-1])
+    assert sorted(found) == sorted(f"{m}.{n}" for m, names in PER_STEP.items() for n in names)
+    assert {name: n for name, n in found.items() if n} == {}
