@@ -30,7 +30,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from core.compiled import compiled
+from core.compiled import compiled, inlined
 from core.params import tile_variables
 
 
@@ -138,10 +138,7 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
             if cell_new[i, o] != cell[i, o]:
                 moved[i, n_moved[i]] = o
                 n_moved[i] += 1
-                at = pos + np.uint64(o)
-                changed[m] = at
-                old[m] = idx[at]
-                idx[at] = base + cell_new[i, o] * k + o
+                record_change(changed, old, idx, m, pos + np.uint64(o), base + cell_new[i, o] * k + o)
                 m += one
         pos += step
         base += k * n
@@ -156,11 +153,16 @@ def changed_positions(cell, cell_new, tiles, k, idx, changed, old, moved, n_move
                 every = cell_new[i, oi] != cell[i, oi]  # every tiling of this row, else j's moved ones
                 for q in range(k if every else n_moved[j]):
                     oj = q if every else moved[j, q]
-                    at = pos + np.uint64(oj)
-                    changed[m] = at
-                    old[m] = idx[at]
-                    idx[at] = row + cell_new[j, oj] * k + oj
+                    record_change(changed, old, idx, m, pos + np.uint64(oj), row + cell_new[j, oj] * k + oj)
                     m += one
                 pos += step
             base += k * k * block
     return np.int64(m)
+
+
+@inlined
+def record_change(changed, old, idx, m, at, feature):
+    """Log position ``at``'s change to ``feature`` as change m (its old feature in ``old``)."""
+    changed[m] = at
+    old[m] = idx[at]
+    idx[at] = feature
