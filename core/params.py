@@ -8,7 +8,7 @@ environment and algorithm, what their defaults are and what values are allowed.
 """
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -26,7 +26,62 @@ ALGORITHMS = ("ac", "double_ac", "catv")
 MAX_WEIGHTS = 20_000_000
 
 
-Check = Callable[[Any], str | None]
+@dataclass(frozen=True)
+class Range:
+    """The allowed values of a number (always finite), checked here and said as JSON Schema."""
+
+    text: str  # what the error says, e.g. "must be in [0, 1)"
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+
+    def __call__(self, v: float) -> str | None:
+        try:
+            ok = math.isfinite(v)
+        except OverflowError:  # an integer beyond every float
+            return self.text
+        if self.low is not None:
+            ok = ok and (v > self.low if self.low_open else v >= self.low)
+        if self.high is not None:
+            ok = ok and (v < self.high if self.high_open else v <= self.high)
+        return None if ok else self.text
+
+    def json_schema(self) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        if self.low is not None:
+            out["exclusiveMinimum" if self.low_open else "minimum"] = self.low
+        if self.high is not None:
+            out["exclusiveMaximum" if self.high_open else "maximum"] = self.high
+        return out
+
+
+@dataclass(frozen=True)
+class Choice:
+    """One of a few strings."""
+
+    choices: tuple[str, ...]
+
+    def __call__(self, v: str) -> str | None:
+        return None if v in self.choices else f"must be one of {', '.join(map(repr, self.choices))}"
+
+    def json_schema(self) -> dict[str, Any]:
+        return {"enum": list(self.choices)}
+
+
+@dataclass(frozen=True)
+class Anything:
+    """Every value of the parameter's type."""
+
+    def __call__(self, v: Any) -> str | None:
+        return None
+
+    def json_schema(self) -> dict[str, Any]:
+        return {}
+
+
+Check = Range | Choice | Anything
+JSON_TYPES = {float: "number", int: "integer", bool: "boolean", str: "string"}
 
 
 @dataclass(frozen=True)
@@ -37,47 +92,27 @@ class Param:
     check: Check
     doc: str
 
-
-def _positive(v: float) -> str | None:
-    return None if v > 0 and math.isfinite(v) else "must be positive and finite"
-
-
-def _finite(v: float) -> str | None:
-    return None if math.isfinite(v) else "must be finite"
+    def json_schema(self) -> dict[str, Any]:
+        """The parameter as JSON Schema: type, range or choices, default and meaning."""
+        return {"type": JSON_TYPES[self.kind], **self.check.json_schema(), "default": self.default,
+                "description": self.doc}
 
 
-def _non_negative(v: float) -> str | None:
-    return None if v >= 0 and math.isfinite(v) else "must be non-negative and finite"
+_positive = Range("must be positive and finite", low=0, low_open=True)
+_finite = Range("must be finite")
+_non_negative = Range("must be non-negative and finite", low=0)
+_unit_open_right = Range("must be in [0, 1)", 0, 1, high_open=True)
+_unit_closed = Range("must be in [0, 1]", 0, 1)
+_unit_open = Range("must be in (0, 1)", 0, 1, low_open=True, high_open=True)
+_any = Anything()
 
 
-def _unit_open_right(v: float) -> str | None:
-    return None if 0 <= v < 1 else "must be in [0, 1)"
+def _int_range(lo: int, hi: int) -> Range:
+    return Range(f"must be an integer from {lo} to {hi}", lo, hi)
 
 
-def _unit_closed(v: float) -> str | None:
-    return None if 0 <= v <= 1 else "must be in [0, 1]"
-
-
-def _unit_open(v: float) -> str | None:
-    return None if 0 < v < 1 else "must be in (0, 1)"
-
-
-def _int_range(lo: int, hi: int) -> Check:
-    def check(v: int) -> str | None:
-        return None if lo <= v <= hi else f"must be an integer from {lo} to {hi}"
-
-    return check
-
-
-def _one_of(*choices: str) -> Check:
-    def check(v: str) -> str | None:
-        return None if v in choices else f"must be one of {', '.join(map(repr, choices))}"
-
-    return check
-
-
-def _any(v: Any) -> str | None:
-    return None
+def _one_of(*choices: str) -> Choice:
+    return Choice(choices)
 
 
 _AGENT = [
@@ -94,6 +129,8 @@ _AGENT = [
     Param("reset_value", "bootstrap", str, _one_of("bootstrap", "zero"),
           "V(s') at a terminal transition: the fresh start state's value, or 0"),
 ]
+_SINGLE_LEVEL = Param("n_types", 1, int, Range("algorithm 'ac' is single-level: n_types must be 1", 1, 1),
+                      "number of action types (one: single-level)")
 _DOUBLE_AC = [
     Param("alpha_theta_hat", 0.01, float, _positive, "high-level (action-type) actor step size"),
     Param("alpha_w_hat", 0.001, float, _positive, "high-level critic step size"),
@@ -153,7 +190,7 @@ def _tile_params(env: str) -> list[Param]:
 def parameter_table(env: str, algorithm: str) -> dict[str, Param]:
     """Every parameter that applies to this environment and algorithm, by name."""
     check_env_algorithm(env, algorithm)
-    params = list(_AGENT)
+    params = list(_AGENT if algorithm != "ac" else [_SINGLE_LEVEL if p.name == "n_types" else p for p in _AGENT])
     if algorithm == "double_ac":
         params += _DOUBLE_AC
     if algorithm == "catv":
@@ -189,7 +226,10 @@ def _coerce(p: Param, value: Any) -> Any:
     if p.kind is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ParameterError(p.name, f"must be a number, not {value!r}")
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:
+            raise ParameterError(p.name, "must be finite") from None
     if not isinstance(value, str):
         raise ParameterError(p.name, f"must be a string, not {value!r}")
     return value
@@ -215,10 +255,6 @@ def resolve_params(env: str, algorithm: str, params: Mapping[str, Any] | None = 
         if problem:
             raise ParameterError(name, problem)
         resolved[name] = value
-    if algorithm == "ac":
-        if resolved["n_types"] != 1 and "n_types" in given:
-            raise ParameterError("n_types", "algorithm 'ac' is single-level: n_types must be 1")
-        resolved["n_types"] = 1
     _check_relations(env, algorithm, resolved)
     return dict(sorted(resolved.items()))
 
@@ -226,17 +262,17 @@ def resolve_params(env: str, algorithm: str, params: Mapping[str, Any] | None = 
 def _check_relations(env: str, algorithm: str, r: dict[str, Any]) -> None:
     for var, *_ in _TILE_DEFAULTS[env][1]:
         if not r[f"low_{var}"] < r[f"high_{var}"]:
-            raise ParameterError(f"high_{var}", f"must be greater than low_{var}")
+            raise ParameterError(f"high_{var}", f"must be greater than low_{var}", relation=True)
     if env == "mountaincar":
         if not r["min_position"] < r["max_position"]:
-            raise ParameterError("max_position", "must be greater than min_position")
+            raise ParameterError("max_position", "must be greater than min_position", relation=True)
         if not r["start_low"] <= r["start_high"]:
-            raise ParameterError("start_high", "must be at least start_low")
+            raise ParameterError("start_high", "must be at least start_low", relation=True)
     n_weights = weight_count(env, algorithm, r)
     if n_weights > MAX_WEIGHTS:
         raise ParameterError(
-            "offsets", f"the tile coding needs {n_weights:,} weights, more than the limit {MAX_WEIGHTS:,}"
-        )
+            "offsets", f"the tile coding needs {n_weights:,} weights, more than the limit {MAX_WEIGHTS:,}",
+            relation=True)
 
 
 def tile_variables(env: str, r: Mapping[str, Any]) -> list[tuple[float, float, int]]:

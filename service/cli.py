@@ -2,8 +2,10 @@
 
 import argparse
 import contextlib
+import ipaddress
 import json
 import os
+import socket
 import sys
 import time
 from collections.abc import Iterator
@@ -26,22 +28,23 @@ def _settings(args: argparse.Namespace):  # type: ignore[no-untyped-def]
 def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-untyped-def]
     """(on_start, on_stop) that run a dispatcher thread beside the app; with SQLite it is the
     database's only writer, so it takes back at once what a killed predecessor left running."""
-    from service.db.engine import make_engine, make_sessionmaker
-    from worker.dispatcher import Dispatcher, DispatcherThread, start_ray
+    from service.db.engine import is_sqlite, make_engine, make_sessionmaker
+    from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
 
     threads: list[DispatcherThread] = []
 
     def on_start(app) -> None:  # type: ignore[no-untyped-def]
         start_ray(ray_address)
-        sessions = make_sessionmaker(make_engine(settings.db, settings.db_pool_size))
+        sessions = make_sessionmaker(make_engine(settings.db, pool_size=2))
         thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds,
-                                             exclusive=settings.db.startswith("sqlite")))
+                                             exclusive=is_sqlite(settings.db)))
         thread.start()
         threads.append(thread)
 
     def on_stop(app) -> None:  # type: ignore[no-untyped-def]
         for t in threads:
             t.join(timeout=10)
+        stop_ray()  # an embedded Ray's processes end with the service, none left behind
 
     return on_start, on_stop
 
@@ -52,21 +55,41 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from service.api.app import create_app
 
     settings = _settings(args)
+    if not is_loopback(args.host) and not settings.api_token and not args.allow_unauthenticated:
+        print(f"mlsweep serve: refusing to listen on {args.host} without MLSWEEP_API_TOKEN: anyone who can "
+              "reach it could submit and cancel sweeps. Set MLSWEEP_API_TOKEN (clients send it as "
+              "'Authorization: Bearer <token>'), or pass --allow-unauthenticated on a network you trust.",
+              file=sys.stderr)
+        return 2
     on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_hooks(settings, args.ray_address)
     app = create_app(settings, on_start=on_start, on_stop=on_stop)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0
 
 
+def is_loopback(host: str) -> bool:
+    """Whether ``host`` (an address or a name) is reachable from this machine only."""
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        pass
+    try:
+        addresses = {info[4][0] for info in socket.getaddrinfo(host, None)}
+    except OSError:
+        return False
+    return bool(addresses) and all(ipaddress.ip_address(a.split("%")[0]).is_loopback for a in addresses)
+
+
 def cmd_worker(args: argparse.Namespace) -> int:
+    import signal
     import threading
 
-    from service.db.engine import make_engine, make_sessionmaker
+    from service.db.engine import is_sqlite, make_engine, make_sessionmaker
     from service.db.migrate import upgrade
-    from worker.dispatcher import Dispatcher, start_ray
+    from worker.dispatcher import Dispatcher, start_ray, stop_ray
 
     settings = _settings(args)
-    if settings.db.startswith("sqlite"):
+    if is_sqlite(settings.db):
         print("mlsweep worker: with SQLite only one process writes; the dispatcher runs inside "
               "`mlsweep serve`. Use PostgreSQL (--db postgresql://...) for separate workers.", file=sys.stderr)
         return 2
@@ -78,10 +101,15 @@ def cmd_worker(args: argparse.Namespace) -> int:
     print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
           file=sys.stderr, flush=True)
     stop = threading.Event()
+    # SIGTERM (systemd, docker stop) and Ctrl-C end the loop; then Ray is shut down, so
+    # that an embedded Ray leaves no process behind; trials in flight go back by their lease
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.set())
     try:
         dispatcher.run(stop)
-    except KeyboardInterrupt:
-        stop.set()
+    finally:
+        stop_ray()
+    print(f"mlsweep worker {dispatcher.name}: stopped", file=sys.stderr, flush=True)
     return 0
 
 
@@ -313,6 +341,8 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--ray-address", help="a Ray cluster (default RAY_ADDRESS, else an embedded Ray)")
     serve.add_argument("--no-dispatcher", action="store_true", help="serve the API only")
+    serve.add_argument("--allow-unauthenticated", action="store_true",
+                       help="listen on a non-loopback address without MLSWEEP_API_TOKEN (a trusted network)")
     serve.set_defaults(fn=cmd_serve)
 
     worker = sub.add_parser("worker", help="a dispatcher alone, for more machines (PostgreSQL)")

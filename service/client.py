@@ -7,10 +7,15 @@ import httpx
 
 
 class ApiError(RuntimeError):
+    """An error answer of the service: its status and its ``detail``."""
+
     def __init__(self, status: int, detail: str) -> None:
         super().__init__(f"HTTP {status}: {detail}")
         self.status = status
         self.detail = detail
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return type(self), (self.status, self.detail)
 
 
 class Client:
@@ -37,14 +42,24 @@ class Client:
     def sweep(self, sweep_id: int) -> dict[str, Any]:
         return self._call("GET", f"/sweeps/{sweep_id}")
 
-    def sweeps(self) -> list[dict[str, Any]]:
-        return self._call("GET", "/sweeps")["sweeps"]
+    def _all(self, path: str, key: str, page: int) -> list[dict[str, Any]]:
+        """Every item of a paginated list, following ``next`` page by page."""
+        items: list[dict[str, Any]] = []
+        after: int | None = 0
+        while after is not None:
+            body = self._call("GET", path, params={"limit": page, "after": after})
+            items += body[key]
+            after = body["next"]
+        return items
+
+    def sweeps(self, page: int = 1000) -> list[dict[str, Any]]:
+        return self._all("/sweeps", "sweeps", page)
 
     def cancel(self, sweep_id: int) -> dict[str, Any]:
         return self._call("POST", f"/sweeps/{sweep_id}/cancel")
 
-    def trials(self, sweep_id: int) -> list[dict[str, Any]]:
-        return self._call("GET", f"/sweeps/{sweep_id}/trials")["trials"]
+    def trials(self, sweep_id: int, page: int = 1000) -> list[dict[str, Any]]:
+        return self._all(f"/sweeps/{sweep_id}/trials", "trials", page)
 
     def results(self, sweep_id: int) -> list[dict[str, Any]]:
         return self._call("GET", f"/sweeps/{sweep_id}/results")["configs"]

@@ -1,8 +1,24 @@
 """Pydantic models of every HTTP response (requests: ``service.specs.SweepSpec``)."""
 
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import BaseModel, Field
+
+Status = Literal["pending", "running", "done", "failed", "cancelled"]
+
+
+class ErrorItem(BaseModel):
+    loc: list[str | int] = Field(description="where: the path into the request, e.g. [\"grid\", \"lambda_w\"]")
+    msg: str
+    type: str = Field(description="what kind of problem; 'spec.relation': values each allowed alone but "
+                      "not together, which the request schema cannot say")
+
+
+class ErrorBody(BaseModel):
+    """Every error answer: a sentence naming the problem, and the problems item by item."""
+
+    detail: str
+    errors: list[ErrorItem] = Field(default_factory=list)
 
 
 class Created(BaseModel):
@@ -26,13 +42,14 @@ class Progress(BaseModel):
 class SweepOut(BaseModel):
     id: int
     name: str
-    status: str
+    status: Status
     spec: dict[str, Any]
     progress: Progress
 
 
 class SweepList(BaseModel):
     sweeps: list[SweepOut]
+    next: int | None = Field(description="pass as ?after= for the next page; null on the last page")
 
 
 class TrialOut(BaseModel):
@@ -40,7 +57,7 @@ class TrialOut(BaseModel):
     config_id: int
     params: dict[str, Any]
     seed: int
-    status: str
+    status: Status
     attempts: int
     total_return: float | None
     events: int | None
@@ -51,6 +68,7 @@ class TrialOut(BaseModel):
 
 class TrialList(BaseModel):
     trials: list[TrialOut]
+    next: int | None = Field(description="pass as ?after= for the next page; null on the last page")
 
 
 class ConfigSummary(BaseModel):
@@ -79,10 +97,10 @@ class SignificanceRow(BaseModel):
     normal_b: bool
     shapiro_p_a: float | None
     shapiro_p_b: float | None
-    variance_test: str
+    variance_test: Literal["bartlett", "levene"]
     variance_p: float
     equal_var: bool
-    test: str
+    test: Literal["student", "welch"]
     p_value: float
     significant: bool
 
@@ -112,5 +130,5 @@ class Curves(BaseModel):
 
 
 class Health(BaseModel):
-    status: str
+    status: Literal["ok"]
     database: str

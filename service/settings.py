@@ -14,7 +14,10 @@ class Settings(BaseSettings):
     db: str = Field("sqlite:///mlsweep.db", description="SQLAlchemy URL of the results database")
     lease_seconds: float = Field(60.0, gt=0, description="a claimed trial returns to pending after this")
     max_trials: int = Field(200_000, gt=0, description="the most trials one sweep may have")
-    db_pool_size: int = Field(5, gt=0, description="PostgreSQL connections kept per process")
+    db_pool_size: int = Field(10, gt=0, description="database connections the API keeps (as many again "
+                              "when busy)")
+    db_busy_seconds: float = Field(5.0, gt=0, description="SQLite: how long an API write waits for another "
+                                   "writer before it answers 503")
     api_token: str | None = Field(None, description="if set, every write needs 'Authorization: Bearer <token>'")
     token_for_reads: bool = Field(False, description="with api_token: reads need the token too")
 

@@ -10,64 +10,91 @@ import hashlib
 import itertools
 import json
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, field_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, Strict, WithJsonSchema
 
-from core.params import ParameterError, check_env_algorithm, resolve_params
+from core.params import ALGORITHMS, ENVS, ParameterError, check_env_algorithm, parameter_table, resolve_params
 from core.trial import MAX_CURVE_POINTS, MAX_STEPS, RESULTS_VERSION
+from service.errors import SpecError
 
 MAX_SEED = 2**31 - 1
 MAX_SEEDS = 100_000
 
+def _whole_number(v: Any) -> Any:
+    """JSON does not tell 30 from 30.0, so neither do we; 1.5, "30" and true stay refused."""
+    return int(v) if isinstance(v, float) and v.is_integer() else v
 
-class SpecError(ValueError):
-    """A spec that cannot run; ``field`` names the offending part (e.g. ``grid.lambda_w``)."""
 
-    def __init__(self, field: str, message: str) -> None:
-        super().__init__(f"{field}: {message}")
-        self.field = field
-        self.message = message
+def whole(low: int, high: int) -> Any:
+    """An integer from ``low`` to ``high`` as JSON has it (30 or 30.0)."""
+    return Annotated[int, Strict(), Field(ge=low, le=high), BeforeValidator(_whole_number)]
+
+
+def _seeds(v: Any) -> int | list[int]:
+    """``seeds``: a count n (seeds 0..n-1) or a list of distinct seeds, with one clear message."""
+    v = _whole_number(v)
+    if isinstance(v, int) and not isinstance(v, bool):
+        if not 1 <= v <= MAX_SEEDS:
+            raise ValueError(f"a count of seeds must be from 1 to {MAX_SEEDS}")
+        return v
+    if not isinstance(v, list):
+        raise ValueError("must be a count of seeds or a list of seeds")
+    seeds = [_whole_number(s) for s in v]
+    if not 1 <= len(seeds) <= MAX_SEEDS:
+        raise ValueError(f"a list of seeds must have 1 to {MAX_SEEDS} seeds")
+    if any(isinstance(s, bool) or not isinstance(s, int) or not 0 <= s <= MAX_SEED for s in seeds):
+        raise ValueError(f"seeds must be integers from 0 to {MAX_SEED}")
+    if len(set(seeds)) != len(seeds):
+        raise ValueError("seeds must be distinct")
+    return seeds
+
+
+SEEDS_SCHEMA = {"anyOf": [
+    {"type": "integer", "minimum": 1, "maximum": MAX_SEEDS, "description": "n: seeds 0..n-1"},
+    {"type": "array", "items": {"type": "integer", "minimum": 0, "maximum": MAX_SEED}, "minItems": 1,
+     "maxItems": MAX_SEEDS, "uniqueItems": True, "description": "distinct seeds"}]}
+Seeds = Annotated[int | list[int], BeforeValidator(_seeds), WithJsonSchema(SEEDS_SCHEMA)]
+GridAxis = Annotated[list[Any], Field(min_length=1, json_schema_extra={"uniqueItems": True})]
+
+
+EXAMPLE = {"name": "cart pole: trace decay rates", "env": "cartpole", "algorithm": "double_ac", "steps": 10000,
+           "seeds": 30, "params": {"alpha_theta": 0.001, "alpha_w": 0.001, "alpha_r": 0.05},
+           "grid": {"lambda_w": [0.9375, 0.75, 0], "lambda_theta": [0.9375, 0.75, 0]}, "curve_points": 100}
+
+
+def _parameter_variants(schema: dict[str, Any]) -> None:
+    """The spec's schema says, for each environment and algorithm, which parameters
+    ``params`` and ``grid`` may name and which values each takes (from ``core.params``)."""
+    variants = []
+    for env in ENVS:
+        for algorithm in ALGORITHMS:
+            table = {name: p.json_schema() for name, p in parameter_table(env, algorithm).items()}
+            axes = {name: {"type": "array", "items": s, "minItems": 1, "uniqueItems": True}
+                    for name, s in table.items()}
+            variants.append({"properties": {
+                "env": {"const": env}, "algorithm": {"const": algorithm},
+                "params": {"type": "object", "properties": table, "additionalProperties": False},
+                "grid": {"type": "object", "properties": axes, "additionalProperties": False}}})
+    schema["anyOf"] = variants
+    schema["examples"] = [EXAMPLE]
+    schema["properties"]["env"]["enum"] = list(ENVS)
+    schema["properties"]["algorithm"]["enum"] = list(ALGORITHMS)
 
 
 class SweepSpec(BaseModel):
     """A sweep as submitted (JSON or YAML)."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", json_schema_extra=_parameter_variants)
 
     name: str = Field(min_length=1, max_length=200)
     env: str
     algorithm: str
-    steps: StrictInt = Field(ge=1, le=MAX_STEPS)
-    seeds: StrictInt | list[StrictInt] = Field(description="n (seeds 0..n-1) or a list of seeds")
+    steps: whole(1, MAX_STEPS)  # type: ignore[valid-type]  # a type made by a function
+    seeds: Seeds = Field(description="n (seeds 0..n-1) or a list of distinct seeds")
     params: dict[str, Any] = Field(default_factory=dict)
-    grid: dict[str, list[Any]] = Field(default_factory=dict)
-    curve_points: StrictInt = Field(100, ge=1, le=MAX_CURVE_POINTS)
-
-    @field_validator("seeds")
-    @classmethod
-    def _seeds(cls, v: int | list[int]) -> int | list[int]:
-        if isinstance(v, int):
-            if not 1 <= v <= MAX_SEEDS:
-                raise ValueError(f"must be from 1 to {MAX_SEEDS}")
-            return v
-        if not v:
-            raise ValueError("must not be empty")
-        if len(v) > MAX_SEEDS:
-            raise ValueError(f"at most {MAX_SEEDS} seeds")
-        if any(not 0 <= s <= MAX_SEED for s in v):
-            raise ValueError(f"seeds must be integers from 0 to {MAX_SEED}")
-        if len(set(v)) != len(v):
-            raise ValueError("seeds must be distinct")
-        return v
-
-    @field_validator("grid")
-    @classmethod
-    def _grid(cls, v: dict[str, list[Any]]) -> dict[str, list[Any]]:
-        for name, values in v.items():
-            if not values:
-                raise ValueError(f"{name}: a grid axis needs at least one value")
-        return v
+    grid: dict[str, GridAxis] = Field(default_factory=dict)
+    curve_points: whole(1, MAX_CURVE_POINTS) = 100  # type: ignore[valid-type]
 
     def seed_list(self) -> list[int]:
         return list(range(self.seeds)) if isinstance(self.seeds, int) else list(self.seeds)
@@ -105,16 +132,16 @@ def expand(spec: SweepSpec, max_trials: int) -> tuple[list[ExpandedConfig], list
         raise SpecError(e.name, e.message) from None
     both = sorted(set(spec.params) & set(spec.grid))
     if both:
-        raise SpecError(f"grid.{both[0]}", "is also fixed in params; name it in one place")
+        raise SpecError(f"grid.{both[0]}", "is also fixed in params; name it in one place", relation=True)
     if spec.curve_points > spec.steps:
-        raise SpecError("curve_points", "must not exceed steps")
+        raise SpecError("curve_points", "must not exceed steps", relation=True)
     n_configs = 1
     for values in spec.grid.values():
         n_configs *= len(values)
     seeds = spec.seed_list()
     if n_configs * len(seeds) > max_trials:
         raise SpecError("grid", f"{n_configs:,} configurations x {len(seeds):,} seeds is more than "
-                                f"the limit of {max_trials:,} trials")
+                                f"the limit of {max_trials:,} trials", relation=True)
     names = list(spec.grid)
     configs: list[ExpandedConfig] = []
     seen: set[str] = set()
@@ -123,10 +150,10 @@ def expand(spec: SweepSpec, max_trials: int) -> tuple[list[ExpandedConfig], list
         try:
             resolved = resolve_params(spec.env, spec.algorithm, given)
         except ParameterError as e:
-            raise SpecError(_where(e.name, spec), e.message) from None
+            raise SpecError(_where(e.name, spec), e.message, e.relation) from None
         h = config_hash(spec.env, spec.algorithm, resolved, spec.steps, spec.curve_points)
         if h in seen:
-            raise SpecError("grid", "two grid points give the same configuration")
+            raise SpecError("grid", "two grid points give the same configuration", relation=True)
         seen.add(h)
         configs.append(ExpandedConfig(spec.env, spec.algorithm, resolved, spec.steps, spec.curve_points, h))
     return configs, seeds

@@ -23,11 +23,12 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
 from service.db import queue
-from service.db.engine import session_scope
+from service.db.engine import DATABASE_ERRORS, session_scope
 from service.db.models import SweepTrial
 from worker.tasks import run_trial_task
 
 log = logging.getLogger("mlsweep.dispatcher")
+OUTAGE_RETRY_SECONDS = 1.0  # how often a database that does not answer is tried again
 
 
 def default_worker_name() -> str:
@@ -51,6 +52,11 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> None:
         signal.signal(signal.SIGTERM, sigterm)
 
 
+def stop_ray() -> None:
+    """Disconnect from the cluster; an embedded Ray is shut down with every process it started."""
+    ray.shutdown()
+
+
 @dataclass
 class Dispatcher:
     sessions: sessionmaker[Session]
@@ -66,6 +72,10 @@ class Dispatcher:
     # claimed ahead (up to one capacity), so that a finished task is replaced at once,
     # without waiting for the database
     _claimed: deque = field(default_factory=deque)
+    # finished, not stored yet (the database did not answer): stored when it does
+    _unrecorded: list = field(default_factory=list)
+    _down_since: float | None = None  # when the database stopped answering (monotonic)
+    _last_try: float = 0.0
 
     def capacity(self) -> int:
         cpus = ray.cluster_resources().get("CPU", 1.0)
@@ -79,27 +89,55 @@ class Dispatcher:
             log.info("requeued %d trials left running by a stopped dispatcher", n)
 
     def run(self, stop: threading.Event) -> None:
-        """Dispatch until ``stop`` is set; trials still in flight then are left to their lease."""
+        """Dispatch until ``stop`` is set; trials still in flight then are left to their lease.
+
+        While the database cannot be reached, trials in flight go on and their results are
+        kept (``_unrecorded``) until it answers again; nothing new is claimed meanwhile.
+        """
         last_renew = last_requeue = time.monotonic()
         while not stop.is_set():
             capacity = self.capacity()
             self._submit(capacity)
-            finished = self._wait(timeout=self.poll_seconds) if self._in_flight else []
+            if self._in_flight:
+                self._unrecorded += self._wait(timeout=self.poll_seconds)
             self._submit(capacity)
-            if finished:
-                self._record(finished)
-            if len(self._claimed) < capacity:
-                self._claim(capacity - len(self._claimed))
-            if not self._in_flight and not self._claimed:
-                stop.wait(self.poll_seconds)
             now = time.monotonic()
-            if now - last_renew > self.lease_seconds / 3:
-                self._renew()
+            # renew first: after an outage it is the probe, so that what we hold is ours
+            # again before anything (our own requeue included) could take it back
+            if (self._down_since is not None or now - last_renew > self.lease_seconds / 3) \
+                    and self._with_database(self._renew):
                 last_renew = now
-            if now - last_requeue > min(5.0, self.lease_seconds / 2):
-                with session_scope(self.sessions) as session:
-                    queue.requeue_expired(session=session)
+            if self._unrecorded:
+                self._with_database(self._record)
+            if now - last_requeue > min(5.0, self.lease_seconds / 2) and self._with_database(self._requeue):
                 last_requeue = now
+            if len(self._claimed) < capacity and self._down_since is None:
+                self._with_database(lambda: self._claim(capacity - len(self._claimed)))
+            if not self._in_flight and not self._claimed:
+                stop.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
+
+    def _with_database(self, work: Callable[[], None]) -> bool:
+        """Run ``work`` (its own transaction); a database that cannot answer is logged once
+        per outage and tried again later, not an error of the dispatcher."""
+        if self._down_since is not None and time.monotonic() - self._last_try < OUTAGE_RETRY_SECONDS:
+            return False
+        self._last_try = time.monotonic()
+        try:
+            work()
+        except DATABASE_ERRORS as e:
+            if self._down_since is None:
+                self._down_since = time.monotonic()
+                log.warning("the database does not answer (%s); %d results kept until it does",
+                            str(e).splitlines()[0], len(self._unrecorded))
+            return False
+        if self._down_since is not None:
+            log.warning("the database answers again after %.0f s", time.monotonic() - self._down_since)
+            self._down_since = None
+        return True
+
+    def _requeue(self) -> None:
+        with session_scope(self.sessions) as session:
+            queue.requeue_expired(session=session)
 
     def _claim(self, limit: int) -> None:
         with session_scope(self.sessions) as session:
@@ -130,7 +168,10 @@ class Dispatcher:
                 finished.append((trial_id, None, f"{type(e).__name__}: {e}"))
         return finished
 
-    def _record(self, finished: list[tuple[int, dict | None, str | None]]) -> None:
+    def _record(self) -> None:
+        """Store every finished trial not stored yet, in one transaction (idempotent: a
+        result stored before a failed commit is not stored twice)."""
+        finished = list(self._unrecorded)
         with session_scope(self.sessions) as session:
             for trial_id, out, error in finished:
                 if out is not None:
@@ -142,14 +183,13 @@ class Dispatcher:
                 SweepTrial.trial_id.in_([t for t, _, _ in finished]))))
             for sid in sweep_ids:
                 queue.refresh_sweep_status(session=session, sweep_id=sid)
+        del self._unrecorded[:len(finished)]
         if self.on_result:
             for trial_id, _, _ in finished:
                 self.on_result(trial_id)
 
     def _renew(self) -> None:
         held = list(self._in_flight.values()) + [c.trial_id for c in self._claimed]
-        if not held:
-            return
         with session_scope(self.sessions) as session:
             queue.renew_lease(session=session, trial_ids=held, worker=self.name, lease_seconds=self.lease_seconds)
 

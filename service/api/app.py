@@ -1,14 +1,15 @@
-"""The FastAPI application: routers, error handlers, database set-up on start."""
+"""The FastAPI application: routers, error handlers, the body guard, the store on start."""
 
 from collections.abc import AsyncIterator, Callable
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 
-from service.api.routes import health, sweeps
-from service.db.engine import make_engine, make_sessionmaker
+from service.api.errors import install_handlers
+from service.api.guard import BodyGuard
+from service.api.routes import docs, health, sweeps
+from service.db.engine import Store
 from service.db.migrate import upgrade
-from service.errors import install_handlers
 from service.settings import Settings, get_settings
 
 
@@ -20,8 +21,7 @@ def create_app(settings: Settings | None = None, on_start: Callable[[FastAPI], N
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         upgrade(settings.db)
-        app.state.engine = make_engine(settings.db, settings.db_pool_size)
-        app.state.sessions = make_sessionmaker(app.state.engine)
+        app.state.store = Store.open(settings.db, settings.db_pool_size, settings.db_busy_seconds)
         if on_start:
             on_start(app)
         try:
@@ -29,12 +29,17 @@ def create_app(settings: Settings | None = None, on_start: Callable[[FastAPI], N
         finally:
             if on_stop:
                 on_stop(app)
-            app.state.engine.dispose()
+            app.state.store.close()
 
-    app = FastAPI(title="mlsweep", version="0.1.0", lifespan=lifespan,
-                  description="Sweeps of multilevel-action RL experiments: submit, run on Ray, query results.")
+    # /docs and /openapi.json are routes of ours, so that they follow the read rule
+    app = FastAPI(title="mlsweep", version="0.1.0", lifespan=lifespan, openapi_url=None, docs_url=None,
+                  redoc_url=None,
+                  description="Sweeps of multilevel-action RL experiments: submit, run on Ray, query results. "
+                  "Every error answers with one body, {\"detail\": \"...\", \"errors\": [...]}.")
     app.state.settings = settings
     install_handlers(app)
+    app.add_middleware(BodyGuard)
     app.include_router(health.router)
     app.include_router(sweeps.router)
+    app.include_router(docs.router)
     return app

@@ -1,32 +1,46 @@
-"""Request dependencies: a database session per request, validated ids."""
+"""Request dependencies: the store, a read-only session per request, validated ids, tokens."""
 
+import secrets
 from collections.abc import Iterator
 from typing import Annotated
 
-import secrets
-
-from fastapi import Depends, Path, Request
+from fastapi import Depends, Path, Query, Request
 from sqlalchemy.orm import Session
 
+from service.db.engine import Store
 from service.db.models import Sweep
 from service.errors import NotFound, Unauthorized
 from service.settings import Settings
 
+MAX_ID = 2**62
+MAX_PAGE = 10_000
 
-def get_session(request: Request) -> Iterator[Session]:
-    with request.app.state.sessions() as session, session.begin():
+
+def get_store(request: Request) -> Store:
+    store: Store = request.app.state.store
+    return store
+
+
+def read_session(request: Request) -> Iterator[Session]:
+    """A read-only transaction: a GET never writes (SQLite: it takes no lock)."""
+    with get_store(request).read() as session:
         yield session
 
 
 def get_settings_dep(request: Request) -> Settings:
-    return request.app.state.settings  # type: ignore[no-any-return]
+    settings: Settings = request.app.state.settings
+    return settings
 
 
-SessionDep = Annotated[Session, Depends(get_session)]
+StoreDep = Annotated[Store, Depends(get_store)]
+ReadSession = Annotated[Session, Depends(read_session)]
 SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
+SweepId = Annotated[int, Path(ge=1, le=MAX_ID, description="a sweep's id")]
+Limit = Annotated[int, Query(ge=1, le=MAX_PAGE, description="the most items of this page")]
+After = Annotated[int, Query(ge=0, le=MAX_ID, description="the last id of the previous page (its `next`)")]
 
 
-def valid_sweep(session: SessionDep, sweep_id: Annotated[int, Path(ge=1, le=2**62)]) -> Sweep:
+def valid_sweep(session: ReadSession, sweep_id: SweepId) -> Sweep:
     sweep = session.get(Sweep, sweep_id)
     if sweep is None:
         raise NotFound(f"sweep {sweep_id} not found")

@@ -18,6 +18,7 @@ from sqlalchemy.orm import Session, aliased
 
 from core.trial import RESULTS_VERSION, TrialResult
 from service.db.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
+from service.errors import NotFound
 from service.specs import ExpandedConfig, SweepSpec
 
 CHUNK = 5000
@@ -178,37 +179,47 @@ def cancel_sweep(*, session: Session, sweep_id: int) -> int:
 def progress(*, session: Session, sweep_id: int) -> dict[str, int]:
     """Trials of a sweep by status, the total, and the pending ones that this version's
     workers do not claim (of another ``RESULTS_VERSION``: submitted before an upgrade, say)."""
+    return progress_of(session=session, sweep_ids=[sweep_id])[sweep_id]
+
+
+def progress_of(*, session: Session, sweep_ids: Sequence[int]) -> dict[int, dict[str, int]]:
+    """``progress`` of several sweeps in one query (a page of the sweep list)."""
     other = Config.results_version != RESULTS_VERSION
     rows = session.execute(
-        select(Trial.status, other, func.count()).join(SweepTrial, SweepTrial.trial_id == Trial.id)
-        .join(Config, Config.id == Trial.config_id)
-        .where(SweepTrial.sweep_id == sweep_id).group_by(Trial.status, other)).tuples().all()
-    out = {s.value: 0 for s in TrialStatus}
-    out["pending_other_version"] = 0
-    for status, of_other, n in rows:
-        out[status] += int(n)
+        select(SweepTrial.sweep_id, Trial.status, other, func.count())
+        .join(Trial, SweepTrial.trial_id == Trial.id).join(Config, Config.id == Trial.config_id)
+        .where(SweepTrial.sweep_id.in_(list(sweep_ids)))
+        .group_by(SweepTrial.sweep_id, Trial.status, other)).tuples().all()
+    out = {sid: {s.value: 0 for s in TrialStatus} | {"pending_other_version": 0} for sid in sweep_ids}
+    for sid, status, of_other, n in rows:
+        out[sid][status] += int(n)
         if of_other and status == TrialStatus.pending:
-            out["pending_other_version"] += int(n)
-    out["total"] = sum(out[s.value] for s in TrialStatus)
+            out[sid]["pending_other_version"] += int(n)
+    for counts in out.values():
+        counts["total"] = sum(counts[s.value] for s in TrialStatus)
     return out
 
 
-def refresh_sweep_status(*, session: Session, sweep_id: int, counts: dict[str, int] | None = None) -> str:
-    """Derive a sweep's status from its trials (a cancelled sweep stays cancelled);
-    ``counts``: its ``progress``, when the caller has it already."""
-    sweep = session.get(Sweep, sweep_id)
-    if sweep is None or sweep.status == SweepStatus.cancelled:
-        return sweep.status if sweep else ""
-    p = counts or progress(session=session, sweep_id=sweep_id)
+def derive_status(stored: str, p: dict[str, int]) -> SweepStatus:
+    """A sweep's status from its trials' ``progress`` (a cancelled sweep stays cancelled)."""
+    if stored == SweepStatus.cancelled:
+        return SweepStatus.cancelled
     if p["pending"] == 0 and p["running"] == 0:
-        status = SweepStatus.failed if p["failed"] else SweepStatus.done
-    elif p["running"] or p["done"] or p["failed"]:
-        status = SweepStatus.running
-    else:
-        status = SweepStatus.pending
+        return SweepStatus.failed if p["failed"] else SweepStatus.done
+    if p["running"] or p["done"] or p["failed"]:
+        return SweepStatus.running
+    return SweepStatus.pending
+
+
+def refresh_sweep_status(*, session: Session, sweep_id: int, counts: dict[str, int] | None = None) -> SweepStatus:
+    """Store a sweep's status as its trials now make it (the writers call this: enqueue and
+    the dispatcher); ``counts``: its ``progress``, when the caller has it already."""
+    sweep = session.get(Sweep, sweep_id)
+    if sweep is None:
+        raise NotFound(f"sweep {sweep_id} not found")
+    status = derive_status(sweep.status, counts or progress(session=session, sweep_id=sweep_id))
     if status != sweep.status:
         sweep.status = status
         if status in (SweepStatus.done, SweepStatus.failed):
             sweep.finished_at = utcnow()
     return status
-

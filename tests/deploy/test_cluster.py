@@ -4,6 +4,7 @@
 stops mid-sweep its trials are run again on the head, none lost, none twice."""
 
 import os
+import secrets
 import signal
 import subprocess
 import sys
@@ -30,6 +31,16 @@ def ray_node(*args):
                             start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
+@pytest.fixture
+def cluster_token(tmp_path, monkeypatch):
+    """Ray's token authentication (its default): every node, driver and client of the
+    cluster reads the same token from the file RAY_AUTH_TOKEN_PATH names."""
+    path = tmp_path / "ray-token"
+    path.write_text(secrets.token_hex(32))
+    monkeypatch.setenv("RAY_AUTH_TOKEN_PATH", str(path))
+    return path
+
+
 def stop(proc):
     try:
         os.killpg(proc.pid, signal.SIGKILL)
@@ -48,7 +59,7 @@ def alive_nodes(address):
     return int(out.stdout.strip().splitlines()[-1]) if out.returncode == 0 else 0
 
 
-def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, tmp_path):
+def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, cluster_token):
     engine = make_engine(pg_database)
     with engine.begin() as conn:
         conn.execute(text(f"TRUNCATE {TABLES} RESTART IDENTITY CASCADE"))

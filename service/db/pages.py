@@ -1,0 +1,66 @@
+"""Lists read a page at a time: sweeps and a sweep's trials by id, after the last id of
+the previous page (keyset pages: a page costs the same wherever it starts, and a trial
+finishing meanwhile neither repeats nor skips a row)."""
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
+
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from service.db import queue
+from service.db.models import Config, Sweep, SweepConfig, SweepTrial, Trial
+
+
+@dataclass(frozen=True)
+class Page:
+    items: list[Any]
+    next: int | None  # the last id of this page when more may follow
+
+
+def sweep_page(*, session: Session, after: int, limit: int) -> Page:
+    """Sweeps with an id above ``after``, each as ``(sweep, status, progress)``."""
+    sweeps = list(session.scalars(select(Sweep).where(Sweep.id > after).order_by(Sweep.id).limit(limit + 1)))
+    shown = sweeps[:limit]
+    counts = queue.progress_of(session=session, sweep_ids=[s.id for s in shown]) if shown else {}
+    items = [(s, queue.derive_status(s.status, counts[s.id]), counts[s.id]) for s in shown]
+    return Page(items, shown[-1].id if len(sweeps) > limit else None)
+
+
+def trial_page(*, session: Session, sweep_id: int, after: int, limit: int) -> Page:
+    """A sweep's trials with an id above ``after``, each as ``(trial, params)``."""
+    rows = session.execute(
+        select(Trial, Config.params).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+        .join(Config, Config.id == Trial.config_id)
+        .where(SweepTrial.sweep_id == sweep_id, Trial.id > after)
+        .order_by(Trial.id).limit(limit + 1)).tuples().all()
+    shown = list(rows[:limit])
+    return Page(shown, shown[-1][0].id if len(rows) > limit else None)
+
+
+def sweep_params(*, session: Session, sweep_id: int) -> dict[int, dict[str, Any]]:
+    """Every configuration of the sweep: its id and resolved parameters."""
+    return dict(session.execute(
+        select(Config.id, Config.params).join(SweepConfig, SweepConfig.config_id == Config.id)
+        .where(SweepConfig.sweep_id == sweep_id)).tuples().all())
+
+
+def trial_rows(*, session: Session, sweep_id: int, after: int, limit: int) -> list[Trial]:
+    """A page of the sweep's trials without their parameters (the CSV export joins them)."""
+    return list(session.scalars(
+        select(Trial).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+        .where(SweepTrial.sweep_id == sweep_id, Trial.id > after).order_by(Trial.id).limit(limit)))
+
+
+def all_trials(read: Any, sweep_id: int, page: int = 1000) -> Iterator[Trial]:
+    """Every trial of the sweep, a page per short read transaction (``read``: ``Store.read``),
+    so a long export holds no transaction open and keeps no more than a page in memory."""
+    after = 0
+    while True:
+        with read() as session:
+            rows = trial_rows(session=session, sweep_id=sweep_id, after=after, limit=page)
+        yield from rows
+        if len(rows) < page:
+            return
+        after = rows[-1].id
