@@ -97,14 +97,14 @@ def cmd_worker(args: argparse.Namespace) -> int:
     start_ray(args.ray_address)
     dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, settings.db_pool_size)),
                             lease_seconds=settings.lease_seconds)
-    dispatcher.recover()
-    print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
-          file=sys.stderr, flush=True)
     stop = threading.Event()
     # SIGTERM (systemd, docker stop) and Ctrl-C end the loop; then Ray is shut down, so
     # that an embedded Ray leaves no process behind; trials in flight go back by their lease
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, lambda *_: stop.set())
+    dispatcher.recover()
+    print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
+          file=sys.stderr, flush=True)
     try:
         dispatcher.run(stop)
     finally:

@@ -3,6 +3,7 @@ JSON only (415), valid UTF-8, no NaN or Infinity (not JSON numbers), no nesting 
 ``MAX_DEPTH`` (422) -- each a clear error body, and nothing stored."""
 
 import json
+import math
 from typing import Any
 
 from starlette.datastructures import Headers
@@ -18,6 +19,13 @@ BODY_METHODS = ("POST", "PUT", "PATCH")
 
 def _reject_constant(name: str) -> Any:
     raise Unprocessable(f"{name} is not a JSON number: send numbers that are finite")
+
+
+def _finite_float(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise Unprocessable(f"{text} is beyond the largest JSON number this service reads (not finite)")
+    return value
 
 
 def _depth(value: Any) -> int:
@@ -38,7 +46,7 @@ def check_json(body: bytes) -> None:
     except UnicodeDecodeError as e:
         raise Unprocessable(f"the request body is not valid UTF-8 (byte {e.start}: {e.reason})") from None
     try:
-        value = json.loads(text, parse_constant=_reject_constant)
+        value = json.loads(text, parse_constant=_reject_constant, parse_float=_finite_float)
     except json.JSONDecodeError as e:
         raise Unprocessable(f"malformed JSON in the request body: {e}") from None
     except RecursionError:

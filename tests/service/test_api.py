@@ -1,9 +1,13 @@
 """The HTTP API without a dispatcher: every bad input is a 4xx naming the problem, storing nothing."""
 
+import csv
+import io
+
 import pytest
 from fastapi.testclient import TestClient
 
 from service.api.app import create_app
+from service.client import Client
 from service.settings import Settings
 
 GOOD = {"name": "ok", "env": "cartpole", "algorithm": "double_ac", "steps": 1000, "seeds": 3,
@@ -119,3 +123,104 @@ def test_api_token_guards_writes(db_url):
         assert c.get("/sweeps").status_code == 401
         assert c.get("/sweeps", headers={"Authorization": "Bearer s3cret"}).status_code == 200
         assert c.get("/health").status_code == 200  # liveness stays open
+    for path in ("/openapi.json", "/docs"):  # the API's description follows the read rule too
+        with TestClient(create_app(Settings(db=db_url, api_token="s3cret", token_for_reads=True))) as c:
+            assert c.get(path).status_code == 401
+            assert c.get(path, headers={"Authorization": "Bearer s3cret"}).status_code == 200
+
+
+def body_of(depth: int) -> bytes:
+    return b'{"name": "deep", "env": "cartpole", "algorithm": "ac", "steps": 10, "seeds": 1, "params": {"x": ' \
+        + b"[" * depth + b"]" * depth + b"}}"
+
+
+BAD_BODIES = [  # (body, content type, status, what the detail names)
+    (b'{"name": "' + b"x" * (1 << 20) + b'"}', "application/json", 413, "limit"),
+    (body_of(100_000), "application/json", 422, "nested deeper"),
+    (body_of(40), "application/json", 422, "nested deeper"),
+    (b'{"name": "\xff\xfe", "env": "cartpole"}', "application/json", 422, "UTF-8"),
+    (b'{"name": "a", "env": "cartpole", "algorithm": "ac", "steps": 10, "seeds": 1, '
+     b'"params": {"alpha_w": NaN}}', "application/json", 422, "NaN"),
+    (b'{"name": "a", "env": "cartpole", "algorithm": "ac", "steps": 10, "seeds": 1, '
+     b'"params": {"alpha_w": -Infinity}}', "application/json", 422, "Infinity"),
+    (b'{"name": "a", "env": "cartpole", "algorithm": "ac", "steps": 10, "seeds": 1, '
+     b'"params": {"alpha_w": 1e999}}', "application/json", 422, "not finite"),
+    (b"name: a", "application/x-yaml", 415, "JSON"),
+    (b"name=a", "application/x-www-form-urlencoded", 415, "JSON"),
+    (b'{"name": "a"}', "", 415, "JSON"),
+    (b'{"name": "a"}', "text/plain", 415, "JSON"),
+]
+
+
+@pytest.mark.parametrize(("body", "content_type", "status", "named"), BAD_BODIES)
+def test_bad_bodies_are_4xx_naming_the_problem_and_store_nothing(client, body, content_type, status, named):
+    r = client.post("/sweeps", content=body, headers={"content-type": content_type} if content_type else {})
+    assert r.status_code == status, r.text
+    assert named in r.json()["detail"] and r.json()["errors"] == []
+    assert client.get("/sweeps").json()["sweeps"] == []
+
+
+def test_a_body_over_the_limit_is_refused_while_it_streams(client):
+    """Without a Content-Length (chunked), the body is counted as it arrives."""
+    def chunks():
+        for _ in range(20):
+            yield b"[" * 65536
+    r = client.post("/sweeps", content=chunks(), headers={"content-type": "application/json"})
+    assert r.status_code == 413 and "limit" in r.json()["detail"]
+
+
+def test_a_grid_of_a_million_points_is_422_and_stores_nothing(client):
+    axis = [0.001 * (i + 1) for i in range(1000)]
+    r = client.post("/sweeps", json=spec(grid={"alpha_w": axis, "alpha_r": axis}))
+    assert r.status_code == 422 and "1,000,000 configurations" in r.json()["detail"]
+    assert r.json()["errors"][0] == {"loc": ["grid"], "msg": r.json()["errors"][0]["msg"], "type": "spec.relation"}
+    assert client.get("/sweeps").json()["sweeps"] == []
+
+
+def test_every_error_has_the_one_body(client):
+    for r in (client.get("/sweeps/999"), client.get("/sweeps/abc"), client.delete("/sweeps"),
+              client.post("/sweeps", json={"name": "x"}), client.get("/nowhere")):
+        assert set(r.json()) == {"detail", "errors"}, r.json()
+        assert isinstance(r.json()["detail"], str) and isinstance(r.json()["errors"], list)
+
+
+def test_405_names_every_method_of_the_path(client):
+    r = client.delete("/sweeps")
+    assert r.status_code == 405 and r.headers["allow"] == "GET, POST"
+    assert client.put("/sweeps/1/cancel").headers["allow"] == "POST"
+
+
+def test_lists_come_in_pages_that_follow_next(client):
+    ids = [client.post("/sweeps", json=spec(name=f"s{i}", seeds=[i])).json()["id"] for i in range(5)]
+    first = client.get("/sweeps?limit=2").json()
+    assert [s["id"] for s in first["sweeps"]] == ids[:2] and first["next"] == ids[1]
+    second = client.get(f"/sweeps?limit=2&after={first['next']}").json()
+    assert [s["id"] for s in second["sweeps"]] == ids[2:4] and second["next"] == ids[3]
+    last = client.get(f"/sweeps?limit=2&after={second['next']}").json()
+    assert [s["id"] for s in last["sweeps"]] == ids[4:] and last["next"] is None
+    assert client.get("/sweeps?limit=5").json()["next"] is None  # exactly a page: no empty page after it
+    sid = client.post("/sweeps", json=spec(seeds=7)).json()["id"]  # 2 configurations x 7 seeds
+    seen, after = [], 0
+    while after is not None:
+        page = client.get(f"/sweeps/{sid}/trials?limit=3&after={after}").json()
+        assert len(page["trials"]) <= 3
+        seen += page["trials"]
+        after = page["next"]
+    assert len(seen) == 14 and len({t["trial_id"] for t in seen}) == 14
+    assert [t["trial_id"] for t in seen] == sorted(t["trial_id"] for t in seen)
+    assert {(t["config_id"], t["seed"]) for t in seen} == {(c, s) for c in {t["config_id"] for t in seen}
+                                                            for s in range(7)}
+
+
+def test_the_csv_export_has_every_trial_with_its_parameters(client):
+    sid = client.post("/sweeps", json=spec(seeds=1200)).json()["id"]  # 2,400 trials: more than a page
+    r = client.get(f"/sweeps/{sid}/trials?format=csv")
+    rows = list(csv.DictReader(io.StringIO(r.text)))
+    trials = Client(http=client).trials(sid)  # the client follows next
+    assert len(rows) == len(trials) == 2400
+    by_id = {t["trial_id"]: t for t in trials}
+    for row in rows[::97]:
+        t = by_id[int(row["trial_id"])]
+        assert (int(row["config_id"]), int(row["seed"]), row["status"]) == (t["config_id"], t["seed"], "pending")
+        assert float(row["lambda_w"]) == t["params"]["lambda_w"] and row["total_return"] == ""
+    assert "sweep-" in r.headers["content-disposition"]
