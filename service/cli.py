@@ -61,6 +61,9 @@ def cmd_serve(args: argparse.Namespace) -> int:
               "'Authorization: Bearer <token>'), or pass --allow-unauthenticated on a network you trust.",
               file=sys.stderr)
         return 2
+    if not is_loopback(args.host) and not settings.api_token:
+        print(f"mlsweep serve: listening on {args.host} without a token (--allow-unauthenticated): anyone who "
+              "can reach it can submit and cancel sweeps", file=sys.stderr, flush=True)
     on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_hooks(settings, args.ray_address)
     app = create_app(settings, on_start=on_start, on_stop=on_stop)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
