@@ -26,8 +26,9 @@ def _settings(args: argparse.Namespace):  # type: ignore[no-untyped-def]
 
 
 def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-untyped-def]
-    """(on_start, on_stop) that run a dispatcher thread beside the app; with SQLite it is the
-    database's only writer, so it takes back at once what a killed predecessor left running."""
+    """(on_start, on_stop) that run a dispatcher thread in the app's process (an embedded
+    service in one process: `reproduce`, tests); it is the database's only dispatcher, so it
+    takes back at once what a killed predecessor left running."""
     from service.db.engine import is_sqlite, make_engine, make_sessionmaker
     from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
 
@@ -49,6 +50,15 @@ def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-unty
     return on_start, on_stop
 
 
+def dispatcher_process_hooks(settings, ray_address: str | None):  # type: ignore[no-untyped-def]
+    """(on_start, on_stop) that run the dispatcher as a child process of the service."""
+    from worker.child import DispatcherProcess
+
+    child = DispatcherProcess({"MLSWEEP_DB": settings.db, "MLSWEEP_LEASE_SECONDS": str(settings.lease_seconds)},
+                              ray_address)
+    return (lambda app: child.start()), (lambda app: child.stop())
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
@@ -64,7 +74,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     if not is_loopback(args.host) and not settings.api_token:
         print(f"mlsweep serve: listening on {args.host} without a token (--allow-unauthenticated): anyone who "
               "can reach it can submit and cancel sweeps", file=sys.stderr, flush=True)
-    on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_hooks(settings, args.ray_address)
+    on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_process_hooks(settings, args.ray_address)
     app = create_app(settings, on_start=on_start, on_stop=on_stop)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0
@@ -92,14 +102,14 @@ def cmd_worker(args: argparse.Namespace) -> int:
     from worker.dispatcher import Dispatcher, start_ray, stop_ray
 
     settings = _settings(args)
-    if is_sqlite(settings.db):
-        print("mlsweep worker: with SQLite only one process writes; the dispatcher runs inside "
-              "`mlsweep serve`. Use PostgreSQL (--db postgresql://...) for separate workers.", file=sys.stderr)
+    if is_sqlite(settings.db) and not args.sole_dispatcher:
+        print("mlsweep worker: with SQLite the dispatcher is the one that `mlsweep serve` starts. Use "
+              "PostgreSQL (--db postgresql://...) for separate workers.", file=sys.stderr)
         return 2
     upgrade(settings.db)
     start_ray(args.ray_address)
-    dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, settings.db_pool_size)),
-                            lease_seconds=settings.lease_seconds)
+    dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, pool_size=2)),
+                            lease_seconds=settings.lease_seconds, exclusive=args.sole_dispatcher)
     stop = threading.Event()
     # SIGTERM (systemd, docker stop) and Ctrl-C end the loop; then Ray is shut down, so
     # that an embedded Ray leaves no process behind; trials in flight go back by their lease
@@ -351,6 +361,9 @@ def build_parser() -> argparse.ArgumentParser:
     worker = sub.add_parser("worker", help="a dispatcher alone, for more machines (PostgreSQL)")
     worker.add_argument("--db")
     worker.add_argument("--ray-address")
+    # the one `mlsweep serve` starts: the database's only dispatcher (SQLite allowed; what a
+    # killed predecessor left running goes back to pending at once)
+    worker.add_argument("--sole-dispatcher", action="store_true", help=argparse.SUPPRESS)
     worker.set_defaults(fn=cmd_worker)
 
     migrate = sub.add_parser("migrate", help="wait for the database, then upgrade it to the newest schema")

@@ -29,6 +29,7 @@ from worker.tasks import run_trial_task
 
 log = logging.getLogger("mlsweep.dispatcher")
 OUTAGE_RETRY_SECONDS = 1.0  # how often a database that does not answer is tried again
+CAPACITY_SECONDS = 10.0
 
 
 def default_worker_name() -> str:
@@ -76,10 +77,16 @@ class Dispatcher:
     _unrecorded: list = field(default_factory=list)
     _down_since: float | None = None  # when the database stopped answering (monotonic)
     _last_try: float = 0.0
+    _capacity: tuple[int, float] | None = None  # (capacity, when it was looked up)
 
     def capacity(self) -> int:
-        cpus = ray.cluster_resources().get("CPU", 1.0)
-        return max(1, int(round(self.in_flight_per_cpu * cpus)))
+        """Trials to keep in flight: about twice the cluster's CPUs, looked up again every
+        ``CAPACITY_SECONDS`` (a node may join or leave; asking Ray costs the service's process time)."""
+        now = time.monotonic()
+        if self._capacity is None or now - self._capacity[1] > CAPACITY_SECONDS:
+            cpus = ray.cluster_resources().get("CPU", 1.0)
+            self._capacity = (max(1, int(round(self.in_flight_per_cpu * cpus))), now)
+        return self._capacity[0]
 
     def recover(self) -> None:
         """Once, before dispatching: take back what a stopped dispatcher left running."""

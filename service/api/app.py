@@ -8,6 +8,7 @@ from fastapi import FastAPI
 from service.api.errors import install_handlers
 from service.api.guard import BodyGuard
 from service.api.routes import docs, health, sweeps
+from service.db.aggregates import AggregateCache
 from service.db.engine import Store
 from service.db.migrate import upgrade
 from service.settings import Settings, get_settings
@@ -22,6 +23,7 @@ def create_app(settings: Settings | None = None, on_start: Callable[[FastAPI], N
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         upgrade(settings.db)
         app.state.store = Store.open(settings.db, settings.db_pool_size, settings.db_busy_seconds)
+        app.state.aggregates = AggregateCache()
         if on_start:
             on_start(app)
         try:

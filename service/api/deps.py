@@ -1,12 +1,21 @@
-"""Request dependencies: the store, a read-only session per request, validated ids, tokens."""
+"""What a request needs: its database work in one trip to the thread pool, validated ids, tokens.
+
+A route's database work runs in one call, ``reading`` or ``writing``, that takes a
+connection, uses it and gives it back inside one thread. A session held by a dependency
+across the route's other thread-pool calls would keep its connection while waiting for a
+thread; with every thread waiting for a connection, the service stalls as a whole (what 50
+concurrent readers did to it). The dependencies here are coroutines: none of them blocks.
+"""
 
 import secrets
-from collections.abc import Iterator
-from typing import Annotated
+from collections.abc import Callable
+from typing import Annotated, TypeVar
 
+import anyio
 from fastapi import Depends, Path, Query, Request
 from sqlalchemy.orm import Session
 
+from service.db.aggregates import AggregateCache
 from service.db.engine import Store
 from service.db.models import Sweep
 from service.errors import NotFound, Unauthorized
@@ -14,40 +23,59 @@ from service.settings import Settings
 
 MAX_ID = 2**62
 MAX_PAGE = 10_000
+T = TypeVar("T")
 
 
-def get_store(request: Request) -> Store:
+async def reading(request: Request, work: Callable[[Session], T]) -> T:
+    """``work(session)`` in a read-only transaction (a GET never writes; SQLite: no lock)."""
     store: Store = request.app.state.store
-    return store
+
+    def run() -> T:
+        with store.read() as session:
+            return work(session)
+
+    return await anyio.to_thread.run_sync(run)
 
 
-def read_session(request: Request) -> Iterator[Session]:
-    """A read-only transaction: a GET never writes (SQLite: it takes no lock)."""
-    with get_store(request).read() as session:
-        yield session
+async def writing(request: Request, work: Callable[[Session], T]) -> T:
+    """``work(session)`` in a transaction that commits when it returns."""
+    store: Store = request.app.state.store
+
+    def run() -> T:
+        with store.write() as session:
+            return work(session)
+
+    return await anyio.to_thread.run_sync(run)
 
 
-def get_settings_dep(request: Request) -> Settings:
-    settings: Settings = request.app.state.settings
-    return settings
-
-
-StoreDep = Annotated[Store, Depends(get_store)]
-ReadSession = Annotated[Session, Depends(read_session)]
-SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
-SweepId = Annotated[int, Path(ge=1, le=MAX_ID, description="a sweep's id")]
-Limit = Annotated[int, Query(ge=1, le=MAX_PAGE, description="the most items of this page")]
-After = Annotated[int, Query(ge=0, le=MAX_ID, description="the last id of the previous page (its `next`)")]
-
-
-def valid_sweep(session: ReadSession, sweep_id: SweepId) -> Sweep:
+def get_sweep(session: Session, sweep_id: int) -> Sweep:
     sweep = session.get(Sweep, sweep_id)
     if sweep is None:
         raise NotFound(f"sweep {sweep_id} not found")
     return sweep
 
 
-SweepDep = Annotated[Sweep, Depends(valid_sweep)]
+async def get_store(request: Request) -> Store:
+    store: Store = request.app.state.store
+    return store
+
+
+async def get_cache(request: Request) -> AggregateCache:
+    cache: AggregateCache = request.app.state.aggregates
+    return cache
+
+
+async def get_settings_dep(request: Request) -> Settings:
+    settings: Settings = request.app.state.settings
+    return settings
+
+
+StoreDep = Annotated[Store, Depends(get_store)]
+CacheDep = Annotated[AggregateCache, Depends(get_cache)]
+SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
+SweepId = Annotated[int, Path(ge=1, le=MAX_ID, description="a sweep's id")]
+Limit = Annotated[int, Query(ge=1, le=MAX_PAGE, description="the most items of this page")]
+After = Annotated[int, Query(ge=0, le=MAX_ID, description="the last id of the previous page (its `next`)")]
 
 
 def _check_token(request: Request, settings: Settings) -> None:
@@ -59,12 +87,12 @@ def _check_token(request: Request, settings: Settings) -> None:
         raise Unauthorized("this service needs an API token: send 'Authorization: Bearer <token>'")
 
 
-def require_write_token(request: Request, settings: SettingsDep) -> None:
+async def require_write_token(request: Request, settings: SettingsDep) -> None:
     """Writes need MLSWEEP_API_TOKEN when it is set."""
     _check_token(request, settings)
 
 
-def require_read_token(request: Request, settings: SettingsDep) -> None:
+async def require_read_token(request: Request, settings: SettingsDep) -> None:
     """Reads need it too when MLSWEEP_TOKEN_FOR_READS is set."""
     if settings.token_for_reads:
         _check_token(request, settings)

@@ -2,19 +2,32 @@
 
 import csv
 import io
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, Query
+import anyio
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import StreamingResponse
 from sqlalchemy.orm import Session
 
-from service.api.deps import After, Limit, ReadAuth, ReadSession, SettingsDep, StoreDep, SweepDep, SweepId, WriteAuth
+from service.api.deps import (
+    After,
+    CacheDep,
+    Limit,
+    ReadAuth,
+    SettingsDep,
+    StoreDep,
+    SweepId,
+    WriteAuth,
+    get_sweep,
+    reading,
+    writing,
+)
 from service.api.errors import error_responses
 from service.db import pages, queue, results
+from service.db.aggregates import AggregateCache
 from service.db.engine import Store
 from service.db.models import Sweep, Trial
-from service.errors import NotFound
 from service.schemas import (
     Comparison,
     Created,
@@ -48,34 +61,33 @@ def read_sweep(session: Session, sweep: Sweep) -> SweepOut:
 
 @router.post("/sweeps", status_code=201, response_model=Created, dependencies=[WriteAuth],
              responses=error_responses(413, 415, 422))
-def submit_sweep(spec: SweepSpec, store: StoreDep, settings: SettingsDep) -> Created:
-    configs, seeds = expand(spec, max_trials=settings.max_trials)
-    with store.write() as session:
-        sweep = queue.enqueue_sweep(session=session, spec=spec, configs=configs, seeds=seeds)
+async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep) -> Created:
+    configs, seeds = await anyio.to_thread.run_sync(lambda: expand(spec, max_trials=settings.max_trials))
+    sweep = await writing(request, lambda s: queue.enqueue_sweep(session=s, spec=spec, configs=configs, seeds=seeds))
     return Created(id=sweep.id, n_configs=len(configs), n_trials=len(configs) * len(seeds))
 
 
 @router.get("/sweeps", response_model=SweepList, responses=READ)
-def list_sweeps(session: ReadSession, limit: Limit = PAGE_DEFAULT, after: After = 0) -> SweepList:
-    page = pages.sweep_page(session=session, after=after, limit=limit)
+async def list_sweeps(request: Request, limit: Limit = PAGE_DEFAULT, after: After = 0) -> SweepList:
+    page = await reading(request, lambda s: pages.sweep_page(session=s, after=after, limit=limit))
     return SweepList(sweeps=[sweep_out(*item) for item in page.items], next=page.next)
 
 
 @router.get("/sweeps/{sweep_id}", response_model=SweepOut, responses=READ_ONE)
-def show_sweep(sweep: SweepDep, session: ReadSession) -> SweepOut:
-    return read_sweep(session, sweep)
+async def show_sweep(request: Request, sweep_id: SweepId) -> SweepOut:
+    return await reading(request, lambda s: read_sweep(s, get_sweep(s, sweep_id)))
 
 
 @router.post("/sweeps/{sweep_id}/cancel", response_model=SweepOut, dependencies=[WriteAuth],
              responses=READ_ONE)
-def cancel_sweep(sweep_id: SweepId, store: StoreDep) -> SweepOut:
-    with store.write() as session:
-        sweep = session.get(Sweep, sweep_id)
-        if sweep is None:
-            raise NotFound(f"sweep {sweep_id} not found")
+async def cancel_sweep(request: Request, sweep_id: SweepId) -> SweepOut:
+    def cancel(session: Session) -> SweepOut:
+        sweep = get_sweep(session, sweep_id)
         queue.cancel_sweep(session=session, sweep_id=sweep_id)
         session.refresh(sweep)
         return read_sweep(session, sweep)
+
+    return await writing(request, cancel)
 
 
 TRIAL_FIELDS = ["trial_id", "config_id", "seed", "status", "attempts", "total_return", "events", "seconds",
@@ -93,14 +105,23 @@ def trial_out(t: Trial, params: dict[str, Any]) -> TrialOut:
             responses={200: {"content": {"text/csv": {"schema": {"type": "string"}}},
                              "description": "a page of trials (JSON), or every trial (CSV, streamed)"},
                        **READ_ONE})
-def list_trials(sweep: SweepDep, session: ReadSession, store: StoreDep, limit: Limit = PAGE_DEFAULT,
-                after: After = 0, format: Literal["json", "csv"] = "json") -> TrialList | StreamingResponse:
+async def list_trials(request: Request, sweep_id: SweepId, store: StoreDep, limit: Limit = PAGE_DEFAULT,
+                      after: After = 0, format: Literal["json", "csv"] = "json") -> TrialList | StreamingResponse:
     if format == "csv":
-        params = pages.sweep_params(session=session, sweep_id=sweep.id)
-        return StreamingResponse(_csv(store, sweep.id, params), media_type="text/csv",
-                                 headers={"Content-Disposition": f'attachment; filename="sweep-{sweep.id}.csv"'})
-    page = pages.trial_page(session=session, sweep_id=sweep.id, after=after, limit=limit)
-    return TrialList(trials=[trial_out(t, p) for t, p in page.items], next=page.next)
+        def parameters(session: Session) -> dict[int, dict[str, Any]]:
+            get_sweep(session, sweep_id)
+            return pages.sweep_params(session=session, sweep_id=sweep_id)
+
+        params = await reading(request, parameters)
+        return StreamingResponse(_csv(store, sweep_id, params), media_type="text/csv",
+                                 headers={"Content-Disposition": f'attachment; filename="sweep-{sweep_id}.csv"'})
+
+    def page(session: Session) -> TrialList:
+        get_sweep(session, sweep_id)
+        p = pages.trial_page(session=session, sweep_id=sweep_id, after=after, limit=limit)
+        return TrialList(trials=[trial_out(t, params) for t, params in p.items], next=p.next)
+
+    return await reading(request, page)
 
 
 def _csv(store: Store, sweep_id: int, params: dict[int, dict[str, Any]]) -> Iterator[str]:
@@ -119,29 +140,47 @@ def _csv(store: Store, sweep_id: int, params: dict[int, dict[str, Any]]) -> Iter
     yield out.getvalue()
 
 
+def _aggregate(cache: AggregateCache, key: tuple[Any, ...], sweep_ids: tuple[int, ...],
+               compute: Callable[[Session], Any]) -> Callable[[Session], Any]:
+    """The work of an aggregate's route: the sweeps exist, then the cached or computed value."""
+    def work(session: Session) -> Any:
+        for sid in sweep_ids:
+            get_sweep(session, sid)
+        return cache.get(session, key, sweep_ids, lambda: compute(session))
+
+    return work
+
+
 @router.get("/sweeps/{sweep_id}/results", response_model=Results, responses=READ_ONE)
-def sweep_results(sweep: SweepDep, session: ReadSession) -> Results:
-    return Results(configs=results.summaries(session=session, sweep_id=sweep.id))
+async def sweep_results(request: Request, sweep_id: SweepId, cache: CacheDep) -> Results:
+    configs = await reading(request, _aggregate(cache, ("results", sweep_id), (sweep_id,),
+                                                lambda s: results.summaries(session=s, sweep_id=sweep_id)))
+    return Results(configs=configs)
 
 
 @router.get("/sweeps/{sweep_id}/significance", response_model=Significance, responses=READ_ONE)
-def sweep_significance(sweep: SweepDep, session: ReadSession, alpha: Alpha = 0.05) -> Significance:
-    return Significance(alpha=alpha, rows=results.significance(session=session, sweep_id=sweep.id, alpha=alpha))
+async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDep,
+                             alpha: Alpha = 0.05) -> Significance:
+    rows = await reading(request, _aggregate(
+        cache, ("significance", sweep_id, alpha), (sweep_id,),
+        lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha)))
+    return Significance(alpha=alpha, rows=rows)
 
 
 @router.get("/sweeps/{sweep_id}/curves", response_model=Curves, responses=READ_ONE)
-def sweep_curves(sweep: SweepDep, session: ReadSession) -> Curves:
-    return Curves(curves=results.curves(session=session, sweep_id=sweep.id))
+async def sweep_curves(request: Request, sweep_id: SweepId, cache: CacheDep) -> Curves:
+    curves = await reading(request, _aggregate(cache, ("curves", sweep_id), (sweep_id,),
+                                               lambda s: results.curves(session=s, sweep_id=sweep_id)))
+    return Curves(curves=curves)
 
 
 @router.get("/compare", response_model=Comparison, responses=READ_ONE)
-def compare(session: ReadSession,
-            sweeps: Annotated[str, Query(pattern=r"^[1-9]\d{0,17},[1-9]\d{0,17}$",
-                                         description="two sweep ids: A,B")],
-            alpha: Alpha = 0.05) -> Comparison:
+async def compare(request: Request, cache: CacheDep,
+                  sweeps: Annotated[str, Query(pattern=r"^[1-9]\d{0,17},[1-9]\d{0,17}$",
+                                               description="two sweep ids: A,B")],
+                  alpha: Alpha = 0.05) -> Comparison:
     a, b = (int(x) for x in sweeps.split(","))
-    for sid in (a, b):
-        if session.get(Sweep, sid) is None:
-            raise NotFound(f"sweep {sid} not found")
-    out = results.compare_sweeps(session=session, sweep_a=a, sweep_b=b, alpha=alpha)
+    out = await reading(request, _aggregate(
+        cache, ("compare", a, b, alpha), (a, b),
+        lambda s: results.compare_sweeps(session=s, sweep_a=a, sweep_b=b, alpha=alpha)))
     return Comparison(alpha=alpha, sweeps=[a, b], rows=out["rows"], best=out["best"])
