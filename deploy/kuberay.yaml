@@ -1,6 +1,8 @@
 # Kubernetes with the KubeRay operator: a RayCluster of the mlsweep image, and the
 # service as a Deployment that reaches the head through its Service.
-#   kubectl create secret generic mlsweep --from-literal=db=postgresql://... --from-literal=token=...
+#   kubectl create secret generic mlsweep --from-literal=db=postgresql://... --from-literal=token=... \
+#       --from-literal=ray-token=$(openssl rand -hex 32)
+# Ray 2.61 runs with token authentication: every node and driver gets the same RAY_AUTH_TOKEN.
 #   kubectl apply -f deploy/kuberay.yaml
 apiVersion: ray.io/v1
 kind: RayCluster
@@ -18,6 +20,9 @@ spec:
         containers:
           - name: ray-head
             image: mlsweep
+            env:
+              - name: RAY_AUTH_TOKEN
+                valueFrom: {secretKeyRef: {name: mlsweep, key: ray-token}}
             ports:
               - {containerPort: 6379, name: gcs}
   workerGroupSpecs:
@@ -33,6 +38,9 @@ spec:
           containers:
             - name: ray-worker
               image: mlsweep
+              env:
+                - name: RAY_AUTH_TOKEN
+                  valueFrom: {secretKeyRef: {name: mlsweep, key: ray-token}}
 ---
 apiVersion: apps/v1
 kind: Deployment
@@ -57,6 +65,8 @@ spec:
               valueFrom: {secretKeyRef: {name: mlsweep, key: db}}
             - name: MLSWEEP_API_TOKEN
               valueFrom: {secretKeyRef: {name: mlsweep, key: token}}
+            - name: RAY_AUTH_TOKEN
+              valueFrom: {secretKeyRef: {name: mlsweep, key: ray-token}}
           ports:
             - containerPort: 8000
           readinessProbe:

@@ -33,9 +33,10 @@ def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-unty
     from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
 
     threads: list[DispatcherThread] = []
+    started: list[bool] = []
 
     def on_start(app) -> None:  # type: ignore[no-untyped-def]
-        start_ray(ray_address)
+        started.append(start_ray(ray_address))
         sessions = make_sessionmaker(make_engine(settings.db, pool_size=2))
         thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds,
                                              exclusive=is_sqlite(settings.db)))
@@ -45,7 +46,8 @@ def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-unty
     def on_stop(app) -> None:  # type: ignore[no-untyped-def]
         for t in threads:
             t.join(timeout=10)
-        stop_ray()  # an embedded Ray's processes end with the service, none left behind
+        if any(started):
+            stop_ray()  # the Ray it started ends with it, none of its processes left behind
 
     return on_start, on_stop
 
@@ -107,18 +109,19 @@ def cmd_worker(args: argparse.Namespace) -> int:
               "PostgreSQL (--db postgresql://...) for separate workers.", file=sys.stderr)
         return 2
     upgrade(settings.db)
-    start_ray(args.ray_address)
-    dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, pool_size=2)),
-                            lease_seconds=settings.lease_seconds, exclusive=args.sole_dispatcher)
     stop = threading.Event()
-    # SIGTERM (systemd, docker stop) and Ctrl-C end the loop; then Ray is shut down, so
-    # that an embedded Ray leaves no process behind; trials in flight go back by their lease
+    # SIGTERM (systemd, docker stop) and Ctrl-C end the loop, and then Ray is shut down, so
+    # that an embedded Ray leaves no process behind (also when they come while Ray starts);
+    # trials in flight go back to pending by their lease
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, lambda *_: stop.set())
-    dispatcher.recover()
-    print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
-          file=sys.stderr, flush=True)
     try:
+        start_ray(args.ray_address)
+        dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, pool_size=2)),
+                                lease_seconds=settings.lease_seconds, exclusive=args.sole_dispatcher)
+        dispatcher.recover()
+        print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
+              file=sys.stderr, flush=True)
         dispatcher.run(stop)
     finally:
         stop_ray()

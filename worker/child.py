@@ -36,7 +36,17 @@ class DispatcherProcess:
         self._watcher = threading.Thread(target=self._watch, name="dispatcher-process", daemon=True)
 
     def _spawn(self) -> None:
-        self.proc = subprocess.Popen(self.command, env=self.env, preexec_fn=_die_with_parent)
+        # a process group of its own, with the Ray processes it starts: when it ends, whatever
+        # of them is left (a stop that came while Ray was starting) goes with the group
+        self.proc = subprocess.Popen(self.command, env=self.env, preexec_fn=_die_with_parent,
+                                     start_new_session=True)
+
+    def _sweep_group(self) -> None:
+        assert self.proc is not None
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
 
     def start(self) -> None:
         self._spawn()
@@ -48,14 +58,15 @@ class DispatcherProcess:
             code = self.proc.wait()
             if self._stopping.is_set():
                 return
+            self._sweep_group()
             log.error("the dispatcher process ended (exit %s); starting another in %g s", code, RESTART_SECONDS)
             if not self._stopping.wait(RESTART_SECONDS):
                 self._spawn()
 
     def stop(self) -> None:
-        """SIGTERM, and the time to shut Ray down; then SIGKILL."""
+        """SIGTERM, and the time to shut Ray down; then SIGKILL to what is left of its group."""
         self._stopping.set()
-        if self.proc is None or self.proc.poll() is not None:
+        if self.proc is None:
             return
         self.proc.send_signal(signal.SIGTERM)
         try:
@@ -63,3 +74,4 @@ class DispatcherProcess:
         except subprocess.TimeoutExpired:
             self.proc.kill()
             self.proc.wait()
+        self._sweep_group()

@@ -36,10 +36,11 @@ def default_worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def start_ray(address: str | None, num_cpus: int | None = None) -> None:
-    """Connect to the cluster at ``address`` (or RAY_ADDRESS), or start an embedded local Ray."""
+def start_ray(address: str | None, num_cpus: int | None = None) -> bool:
+    """Connect to the cluster at ``address`` (or RAY_ADDRESS), or start an embedded local Ray;
+    False when this process was connected already (whoever connected it stops it)."""
     if ray.is_initialized():
-        return
+        return False
     address = address or os.environ.get("RAY_ADDRESS") or None
     kwargs: dict = {"include_dashboard": False, "log_to_driver": False, "configure_logging": False}
     # ray.init (in the main thread) replaces the SIGTERM handler with an abrupt exit; keep
@@ -51,6 +52,7 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> None:
         ray.init(address="local", num_cpus=num_cpus, **kwargs)
     if sigterm is not None:
         signal.signal(signal.SIGTERM, sigterm)
+    return True
 
 
 def stop_ray() -> None:

@@ -9,6 +9,7 @@ concurrent readers did to it). The dependencies here are coroutines: none of the
 
 import secrets
 from collections.abc import Callable
+from contextlib import AbstractContextManager
 from typing import Annotated, TypeVar
 
 import anyio
@@ -26,26 +27,23 @@ MAX_PAGE = 10_000
 T = TypeVar("T")
 
 
-async def reading(request: Request, work: Callable[[Session], T]) -> T:
-    """``work(session)`` in a read-only transaction (a GET never writes; SQLite: no lock)."""
-    store: Store = request.app.state.store
-
+async def _in_transaction(transaction: Callable[[], AbstractContextManager[Session]],
+                          work: Callable[[Session], T]) -> T:
     def run() -> T:
-        with store.read() as session:
+        with transaction() as session:
             return work(session)
 
     return await anyio.to_thread.run_sync(run)
+
+
+async def reading(request: Request, work: Callable[[Session], T]) -> T:
+    """``work(session)`` in a read-only transaction (a GET never writes; SQLite: no lock)."""
+    return await _in_transaction(request.app.state.store.read, work)
 
 
 async def writing(request: Request, work: Callable[[Session], T]) -> T:
     """``work(session)`` in a transaction that commits when it returns."""
-    store: Store = request.app.state.store
-
-    def run() -> T:
-        with store.write() as session:
-            return work(session)
-
-    return await anyio.to_thread.run_sync(run)
+    return await _in_transaction(request.app.state.store.write, work)
 
 
 def get_sweep(session: Session, sweep_id: int) -> Sweep:

@@ -32,21 +32,12 @@ def ray_node(*args):
 
 
 @pytest.fixture
-def cluster_token(tmp_path, monkeypatch):
+def cluster_token(monkeypatch):
     """Ray's token authentication (its default): every node, driver and client of the
-    cluster reads the same token from the file RAY_AUTH_TOKEN_PATH names."""
-    path = tmp_path / "ray-token"
-    path.write_text(secrets.token_hex(32))
-    monkeypatch.setenv("RAY_AUTH_TOKEN_PATH", str(path))
-    return path
-
-
-def stop(proc):
-    try:
-        os.killpg(proc.pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
-    proc.wait()
+    cluster reads the same RAY_AUTH_TOKEN, as the deploy manifests give it."""
+    token = secrets.token_hex(32)
+    monkeypatch.setenv("RAY_AUTH_TOKEN", token)
+    return token
 
 
 def alive_nodes(address):

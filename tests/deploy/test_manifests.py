@@ -11,7 +11,8 @@ from service.cli import build_parser
 
 DEPLOY = Path(__file__).resolve().parents[2] / "deploy"
 # what tests/deploy/test_cluster.py, tests/worker and tests/service run
-TESTED_SETTINGS = {"MLSWEEP_DB", "RAY_ADDRESS", "MLSWEEP_API_TOKEN", "MLSWEEP"}
+# RAY_AUTH_TOKEN: tests/deploy/test_cluster.py runs its cluster with it
+TESTED_SETTINGS = {"MLSWEEP_DB", "RAY_ADDRESS", "MLSWEEP_API_TOKEN", "MLSWEEP", "RAY_AUTH_TOKEN"}
 POSTGRES_IMAGE_SETTINGS = {"POSTGRES_PASSWORD", "POSTGRES_DB"}
 TESTED_RAY_FLAGS = {"head", "port", "address", "num-cpus", "include-dashboard", "disable-usage-stats", "block"}
 

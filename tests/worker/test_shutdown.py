@@ -64,8 +64,10 @@ def test_serve_leaves_nothing_behind(tmp_path, how):
     ray_before = ray_processes()
     proc, _ = start_service(f"sqlite:///{tmp_path / 'stop.db'}", free_port())
     try:
-        assert any(sid == proc.pid and "ray::" in args for _, sid, _, args in processes()), \
-            "the service's embedded Ray was not running"
+        deadline = time.monotonic() + 180  # the dispatcher's process starts its Ray after the API
+        while not ray_processes() - ray_before:
+            assert time.monotonic() < deadline, "the service's embedded Ray did not start"
+            time.sleep(0.5)
         assert stop(proc, how) in (0, -signal.SIGTERM, -signal.SIGINT)
         assert left_behind(proc, ray_before) == []
     finally:
