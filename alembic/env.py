@@ -3,7 +3,6 @@
 from logging.config import fileConfig
 
 from alembic import context
-
 from service.db.engine import make_engine
 from service.db.models import Base
 from service.settings import get_settings

@@ -92,7 +92,7 @@ async def client_loop(port: int, paths: list[str], offset: int, stop_at: float,
             if connection is None:
                 connection = await asyncio.wait_for(asyncio.open_connection("127.0.0.1", port), 30)
             status = await asyncio.wait_for(get(*connection, path), 30)
-        except (OSError, asyncio.TimeoutError, asyncio.IncompleteReadError, ValueError, StopIteration):
+        except (TimeoutError, OSError, asyncio.IncompleteReadError, ValueError, StopIteration):
             status = 0  # a timeout, a refused or broken connection: an error, and a new connection
             if connection is not None:
                 connection[1].close()

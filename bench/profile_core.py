@@ -90,7 +90,8 @@ def refcount_functions() -> dict[int, tuple[int, str]]:
 
     starts = sorted((nrt.rtsys.library.get_pointer_to_function(name), name) for name in ("NRT_incref", "NRT_decref"))
     ends = [a for a, _ in starts[1:]] + [starts[-1][0] + 64]
-    return {a: (min(end - a, 64), f"numba.{name} (reference counting)") for (a, name), end in zip(starts, ends)}
+    return {a: (min(end - a, 64), f"numba.{name} (reference counting)")
+            for (a, name), end in zip(starts, ends, strict=True)}
 
 
 def main() -> None:

@@ -41,7 +41,7 @@ def use_versioned_cache() -> Path:
     folder = cache_base() / f"core-{sources_fingerprint()}"
     if not folder.exists():
         prune_versions(folder.parent, KEEP)
-    numba.config.CACHE_DIR = str(folder)
+    numba.config.CACHE_DIR = str(folder)  # type: ignore[attr-defined]  # numba makes its settings at import
     return folder
 
 

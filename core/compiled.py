@@ -14,8 +14,6 @@ inlined (``inlined``).  ``bench/count_core.py`` counts the operations per step.
 
 from numba import njit
 
-OPTIONS = {"cache": True, "error_model": "numpy"}
-
-compiled = njit(**OPTIONS)
+compiled = njit(cache=True, error_model="numpy")
 # compiled into each caller, at numba's level
-inlined = njit(**OPTIONS, inline="always")
+inlined = njit(cache=True, error_model="numpy", inline="always")

@@ -159,7 +159,8 @@ _TILE_DEFAULTS = {
 assert [v for v, *_ in _TILE_DEFAULTS["cartpole"][1]] == list(CARTPOLE_VARS)
 assert [v for v, *_ in _TILE_DEFAULTS["mountaincar"][1]] == list(MOUNTAINCAR_VARS)
 
-_ENV_DEFAULTS = {"cartpole": CartPoleParams(), "mountaincar": MountainCarParams()}
+_ENV_DEFAULTS: dict[str, CartPoleParams | MountainCarParams] = {"cartpole": CartPoleParams(),
+                                                               "mountaincar": MountainCarParams()}
 _ENV_CHECKS: dict[str, Check] = {
     "goal_velocity": _finite, "min_position": _finite, "max_position": _finite,
     "goal_position": _finite, "start_low": _finite, "start_high": _finite,

@@ -29,9 +29,12 @@ import warnings
 from collections.abc import Hashable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import combinations
+from typing import TypeVar
 
 import numpy as np
 from scipy import stats
+
+K = TypeVar("K", bound=Hashable)  # what names a sample: a configuration id, a setting
 
 
 @dataclass(frozen=True)
@@ -126,16 +129,15 @@ def compare(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray, al
 
 
 def significance_table(
-    samples: Mapping[Hashable, Sequence[float] | np.ndarray], alpha: float = 0.05
-) -> list[tuple[Hashable, Hashable, Comparison]]:
+    samples: Mapping[K, Sequence[float] | np.ndarray], alpha: float = 0.05
+) -> list[tuple[K, K, Comparison]]:
     """Every pair of samples (in the mapping's order), compared."""
     return [(ka, kb, compare(samples[ka], samples[kb], alpha)) for ka, kb in combinations(samples, 2)]
 
 
-def best(samples: Mapping[Hashable, Sequence[float] | np.ndarray]) -> Hashable:
+def best(samples: Mapping[K, Sequence[float] | np.ndarray]) -> K:
     """The key of the sample with the highest mean (thesis §4.2.3); the first on ties."""
-    scored = [(k, summarize(v).mean) for k, v in samples.items()]
-    scored = [(k, m) for k, m in scored if m is not None]
+    scored = [(k, m) for k, v in samples.items() if (m := summarize(v).mean) is not None]
     if not scored:
         raise ValueError("no sample has any values")
     return max(scored, key=lambda km: km[1])[0]

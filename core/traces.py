@@ -66,7 +66,7 @@ class History(NamedTuple):
     ring_single: np.ndarray
     # float64[3, ring]: per class, tilings where that state shares the current tile (whole
     # numbers, kept as floats for the products that use them)
-    count: np.ndarray
+    matches: np.ndarray
     var_count: np.ndarray  # int32[d, ring]: per variable, offsets where that state shares its tile
     sizes: np.ndarray  # int64[3]: active positions per class (bias, singles, pairs)
     changed: np.ndarray  # FEATURE[n_active]: the positions whose tile changed at the last move

@@ -8,24 +8,32 @@ import os
 import socket
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
 from service.client import ApiError, Client
 
+if TYPE_CHECKING:  # imported where used: `mlsweep submit` should not load the web stack
+    from fastapi import FastAPI
+    from fastapi.testclient import TestClient
+
+    from service.settings import Settings
+
+Hook = Callable[["FastAPI"], None]
+
 DEFAULT_URL = "http://127.0.0.1:8000"
 
 
-def _settings(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+def _settings(args: argparse.Namespace) -> "Settings":
     from service.settings import Settings
 
     return Settings(**({"db": args.db} if args.db else {}))
 
 
-def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-untyped-def]
+def dispatcher_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hook, Hook]:
     """(on_start, on_stop) that run a dispatcher thread in the app's process (an embedded
     service in one process: `reproduce`, tests); it is the database's only dispatcher, so it
     takes back at once what a killed predecessor left running."""
@@ -35,7 +43,7 @@ def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-unty
     threads: list[DispatcherThread] = []
     started: list[bool] = []
 
-    def on_start(app) -> None:  # type: ignore[no-untyped-def]
+    def on_start(app: "FastAPI") -> None:
         started.append(start_ray(ray_address))
         sessions = make_sessionmaker(make_engine(settings.db, pool_size=2))
         thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds,
@@ -43,7 +51,7 @@ def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-unty
         thread.start()
         threads.append(thread)
 
-    def on_stop(app) -> None:  # type: ignore[no-untyped-def]
+    def on_stop(app: "FastAPI") -> None:
         for t in threads:
             t.join(timeout=10)
         if any(started):
@@ -52,7 +60,7 @@ def dispatcher_hooks(settings, ray_address: str | None):  # type: ignore[no-unty
     return on_start, on_stop
 
 
-def dispatcher_process_hooks(settings, ray_address: str | None):  # type: ignore[no-untyped-def]
+def dispatcher_process_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hook, Hook]:
     """(on_start, on_stop) that run the dispatcher as a child process of the service."""
     from worker.child import DispatcherProcess
 
@@ -92,7 +100,7 @@ def is_loopback(host: str) -> bool:
         addresses = {info[4][0] for info in socket.getaddrinfo(host, None)}
     except OSError:
         return False
-    return bool(addresses) and all(ipaddress.ip_address(a.split("%")[0]).is_loopback for a in addresses)
+    return bool(addresses) and all(ipaddress.ip_address(str(a).split("%")[0]).is_loopback for a in addresses)
 
 
 def cmd_worker(args: argparse.Namespace) -> int:
@@ -234,7 +242,7 @@ def _interruptible(resume: str) -> Iterator[None]:
         raise SystemExit(130) from None
 
 
-def embedded_service(db: str, lease_seconds: float = 60.0):  # type: ignore[no-untyped-def]
+def embedded_service(db: str, lease_seconds: float = 60.0) -> "TestClient":
     """The app and its dispatcher in this process, as an HTTP client (use it as a context)."""
     from fastapi.testclient import TestClient
 

@@ -226,11 +226,11 @@ def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str]
     adjusted = holm([r[3].p_value for r in rows])
     lines = [f"### {title}", "", "| setting | A | B | mean A | mean B | test | p | Holm p | Hedges' g | significant |",
              "|---|---|---|---|---|---|---|---|---|---|"]
-    for (setting, a, b, c, g), p_adj in zip(rows, adjusted, strict=True):
+    for (setting, name_a, name_b, c, g), p_adj in zip(rows, adjusted, strict=True):
         ma = "-" if c.mean_a is None else f"{c.mean_a:.1f}"
         mb = "-" if c.mean_b is None else f"{c.mean_b:.1f}"
         gs = "-" if g is None else f"{g:.2f}"
-        lines.append(f"| {setting} | {a} | {b} | {ma} | {mb} | {c.variance_test}+{c.test} | {c.p_value:.3g} |"
+        lines.append(f"| {setting} | {name_a} | {name_b} | {ma} | {mb} | {c.variance_test}+{c.test} | {c.p_value:.3g} |"
                      f" {p_adj:.3g} | {gs} | {'yes' if c.significant else 'no'} |")
     return "\n".join(lines)
 

@@ -26,9 +26,9 @@ def _whole_number(v: Any) -> Any:
     return int(v) if isinstance(v, float) and v.is_integer() else v
 
 
-def whole(low: int, high: int) -> Any:
-    """An integer from ``low`` to ``high`` as JSON has it (30 or 30.0)."""
-    return Annotated[int, Strict(), Field(ge=low, le=high), BeforeValidator(_whole_number)]
+# integers as JSON has them (30 or 30.0), in their ranges
+Steps = Annotated[int, Strict(), Field(ge=1, le=MAX_STEPS), BeforeValidator(_whole_number)]
+CurvePoints = Annotated[int, Strict(), Field(ge=1, le=MAX_CURVE_POINTS), BeforeValidator(_whole_number)]
 
 
 def _seeds(v: Any) -> int | list[int]:
@@ -90,11 +90,11 @@ class SweepSpec(BaseModel):
     name: str = Field(min_length=1, max_length=200)
     env: str
     algorithm: str
-    steps: whole(1, MAX_STEPS)  # type: ignore[valid-type]  # a type made by a function
+    steps: Steps
     seeds: Seeds = Field(description="n (seeds 0..n-1) or a list of distinct seeds")
     params: dict[str, Any] = Field(default_factory=dict)
     grid: dict[str, GridAxis] = Field(default_factory=dict)
-    curve_points: whole(1, MAX_CURVE_POINTS) = 100  # type: ignore[valid-type]
+    curve_points: CurvePoints = 100
 
     def seed_list(self) -> list[int]:
         return list(range(self.seeds)) if isinstance(self.seeds, int) else list(self.seeds)

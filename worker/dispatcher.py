@@ -7,6 +7,7 @@ trials in flight are renewed while they run; a dispatcher that dies stops renewi
 and its trials go back to pending when their lease ends (``requeue_expired``).
 """
 
+import functools
 import logging
 import os
 import signal
@@ -121,7 +122,7 @@ class Dispatcher:
             if now - last_requeue > min(5.0, self.lease_seconds / 2) and self._with_database(self._requeue):
                 last_requeue = now
             if len(self._claimed) < capacity and self._down_since is None:
-                self._with_database(lambda: self._claim(capacity - len(self._claimed)))
+                self._with_database(functools.partial(self._claim, capacity - len(self._claimed)))
             if not self._in_flight and not self._claimed:
                 stop.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
 

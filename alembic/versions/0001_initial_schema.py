@@ -1,13 +1,13 @@
 """initial schema
 
 Revision ID: 0001
-Revises: 
+Revises:
 Create Date: 2026-12-14 21:13:41.967066
 """
 
-from alembic import op
 import sqlalchemy as sa
 
+from alembic import op
 
 revision = '0001'
 down_revision = None
@@ -43,7 +43,8 @@ def upgrade() -> None:
     sa.Column('config_id', sa.Integer(), nullable=False),
     sa.Column('position', sa.Integer(), nullable=False),
     sa.ForeignKeyConstraint(['config_id'], ['config.id'], name=op.f('fk_sweep_config_config_id_config')),
-    sa.ForeignKeyConstraint(['sweep_id'], ['sweep.id'], name=op.f('fk_sweep_config_sweep_id_sweep'), ondelete='CASCADE'),
+    sa.ForeignKeyConstraint(['sweep_id'], ['sweep.id'], name=op.f('fk_sweep_config_sweep_id_sweep'),
+                            ondelete='CASCADE'),
     sa.PrimaryKeyConstraint('sweep_id', 'config_id', name=op.f('pk_sweep_config'))
     )
     op.create_table('trial',

@@ -18,6 +18,7 @@ import json
 from typing import Any
 
 import sqlalchemy as sa
+
 from alembic import op
 
 revision = "0002"

@@ -8,7 +8,8 @@ from core.envs.cartpole import CartPoleParams, cartpole_reset, cartpole_step
 from core.envs.mountaincar import MountainCarParams, mountaincar_reset, mountaincar_step
 from core.errors import ParameterError
 
-PARAMS = {"cartpole": CartPoleParams, "mountaincar": MountainCarParams}
+PARAMS: dict[str, type[CartPoleParams] | type[MountainCarParams]] = {
+    "cartpole": CartPoleParams, "mountaincar": MountainCarParams}
 STEPS = {"cartpole": cartpole_step, "mountaincar": mountaincar_step}
 RESETS = {"cartpole": cartpole_reset, "mountaincar": mountaincar_reset}
 # The code the trial kernel switches on.

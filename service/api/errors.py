@@ -2,6 +2,7 @@
 declaration of each status a route can answer with it."""
 
 import re
+from collections.abc import Mapping
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -25,8 +26,8 @@ def error_responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
 
 
 def error_response(status: int, detail: str, errors: list[dict[str, Any]] | None = None,
-                   headers: dict[str, str] | None = None) -> JSONResponse:
-    body = ErrorBody(detail=detail, errors=errors or [])
+                   headers: Mapping[str, str] | None = None) -> JSONResponse:
+    body = ErrorBody.model_validate({"detail": detail, "errors": errors or []})
     return JSONResponse(status_code=status, content=body.model_dump(mode="json"), headers=headers)
 
 
@@ -51,9 +52,10 @@ def allowed_methods(app: FastAPI, request: Request, exc: StarletteHTTPException)
 
 
 def _validation_detail(errors: list[dict[str, Any]]) -> str:
-    first = errors[0] if errors else {"loc": (), "msg": "invalid request"}
+    first: dict[str, Any] = errors[0] if errors else {"loc": (), "msg": "invalid request"}
     if first.get("type") == "json_invalid":
-        return f"malformed JSON in the request body: {first.get('ctx', {}).get('error', first.get('msg'))}"
+        context: dict[str, Any] = first.get("ctx") or {}
+        return f"malformed JSON in the request body: {context.get('error', first.get('msg'))}"
     where = ".".join(str(p) for p in first.get("loc", ()) if p != "body") or "body"
     return f"{where}: {first.get('msg')}" if where != "body" else str(first.get("msg"))
 

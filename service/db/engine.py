@@ -10,8 +10,9 @@ transaction, so a read that tried to write would fail loudly.
 from collections.abc import Iterator
 from contextlib import AbstractContextManager, contextmanager
 from dataclasses import dataclass
+from typing import Any
 
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Connection, Engine, create_engine, event
 from sqlalchemy import exc as db_errors
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
@@ -45,7 +46,7 @@ def make_engine(url: str, pool_size: int = 5, busy_seconds: float = SQLITE_BUSY_
                                connect_args={"timeout": busy_seconds, "check_same_thread": False})
 
         @event.listens_for(engine, "connect")
-        def _sqlite_pragmas(dbapi_connection, _record):  # type: ignore[no-untyped-def]
+        def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
             # pysqlite's own transaction handling would defer BEGIN; we issue it ourselves
             dbapi_connection.isolation_level = None
             cursor = dbapi_connection.cursor()
@@ -56,7 +57,7 @@ def make_engine(url: str, pool_size: int = 5, busy_seconds: float = SQLITE_BUSY_
             cursor.close()
 
         @event.listens_for(engine, "begin")
-        def _sqlite_begin(conn):  # type: ignore[no-untyped-def]
+        def _sqlite_begin(conn: Connection) -> None:
             # a write takes the write lock at once: SQLite has one writer, and a transaction
             # that read first and wrote later would fail with "database is locked"
             read_only = conn.get_execution_options().get("read_only", False)

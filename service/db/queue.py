@@ -9,10 +9,10 @@ transaction is ``BEGIN IMMEDIATE`` (``service.db.engine``), so one writer at a t
 from collections.abc import Sequence
 from dataclasses import dataclass
 from datetime import datetime, timedelta
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
-from sqlalchemy import and_, exists, func, insert, select, update
+from sqlalchemy import CursorResult, Result, and_, exists, func, insert, literal, select, update
 from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.orm import Session, aliased
 
@@ -34,6 +34,11 @@ class ClaimedTrial:
     params: dict[str, Any]
     steps: int
     curve_points: int
+
+
+def _changed(result: Result[Any]) -> int:
+    """How many rows an UPDATE changed."""
+    return cast(CursorResult[Any], result).rowcount
 
 
 def _insert(session: Session, model: type) -> Any:
@@ -69,7 +74,7 @@ def enqueue_sweep(
     for i in range(0, len(trial_rows), CHUNK):
         session.execute(stmt, trial_rows[i : i + CHUNK])
     seed_filter = _seed_filter(seeds)
-    members = (select(sweep.id, Trial.id)
+    members = (select(literal(sweep.id), Trial.id)
                .join(SweepConfig, and_(SweepConfig.config_id == Trial.config_id, SweepConfig.sweep_id == sweep.id))
                .where(seed_filter))
     session.execute(insert(SweepTrial).from_select(["sweep_id", "trial_id"], members))
@@ -121,7 +126,7 @@ def renew_lease(*, session: Session, trial_ids: Sequence[int], worker: str, leas
         update(Trial).where(Trial.id.in_(list(trial_ids)), Trial.worker == worker,
                             Trial.status == TrialStatus.running)
         .values(lease_expires_at=utcnow() + timedelta(seconds=lease_seconds)))
-    return result.rowcount
+    return _changed(result)
 
 
 def requeue_expired(*, session: Session, now: datetime | None = None, every_lease: bool = False) -> int:
@@ -131,7 +136,7 @@ def requeue_expired(*, session: Session, now: datetime | None = None, every_leas
     condition = running if every_lease else and_(running, Trial.lease_expires_at < (now or utcnow()))
     result = session.execute(update(Trial).where(condition)
                              .values(status=TrialStatus.pending, worker=None, lease_expires_at=None))
-    return result.rowcount
+    return _changed(result)
 
 
 def record_result(
@@ -144,7 +149,7 @@ def record_result(
         .values(status=TrialStatus.done, total_return=result.total_return, events=result.events,
                 seconds=result.seconds, curve=curve, finished_at=utcnow(), lease_expires_at=None,
                 error=None, node_id=node_id))
-    return done.rowcount == 1
+    return _changed(done) == 1
 
 
 def record_failure(*, session: Session, trial_id: int, error: str) -> bool:
@@ -152,7 +157,7 @@ def record_failure(*, session: Session, trial_id: int, error: str) -> bool:
     failed = session.execute(
         update(Trial).where(Trial.id == trial_id, Trial.status == TrialStatus.running)
         .values(status=TrialStatus.failed, error=error[:10_000], finished_at=utcnow(), lease_expires_at=None))
-    return failed.rowcount == 1
+    return _changed(failed) == 1
 
 
 ACTIVE = (SweepStatus.pending, SweepStatus.running)
@@ -173,7 +178,7 @@ def cancel_sweep(*, session: Session, sweep_id: int) -> int:
         .values(status=TrialStatus.cancelled))
     session.execute(update(Sweep).where(Sweep.id == sweep_id)
                     .values(status=SweepStatus.cancelled, finished_at=utcnow()))
-    return cancelled.rowcount
+    return _changed(cancelled)
 
 
 def progress(*, session: Session, sweep_id: int) -> dict[str, int]:

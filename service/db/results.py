@@ -68,7 +68,7 @@ def compare_sweeps(*, session: Session, sweep_a: int, sweep_b: int, alpha: float
     best = None
     if any(len(v) for v in a.values()) and any(len(v) for v in b.values()):
         ba, bb = stats.best(a), stats.best(b)
-        best = _row(int(ba), int(bb), stats.compare(a[ba], b[bb], alpha))  # type: ignore[call-overload]
+        best = _row(ba, bb, stats.compare(a[ba], b[bb], alpha))
     return {"alpha": alpha, "rows": rows, "best": best}
 
 

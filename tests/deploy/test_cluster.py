@@ -40,9 +40,17 @@ def cluster_token(monkeypatch):
     return token
 
 
+def stop(proc):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.wait()
+
+
 def alive_nodes(address):
-    code = ("import ray; ray.init(address='%s', log_to_driver=False);"
-            "print(sum(1 for n in ray.nodes() if n['Alive']))" % address)
+    code = (f"import ray; ray.init(address='{address}', log_to_driver=False);"
+            "print(sum(1 for n in ray.nodes() if n['Alive']))")
     try:
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     except subprocess.TimeoutExpired:  # no head answering yet

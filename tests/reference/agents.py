@@ -118,7 +118,7 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
         # every type's Gaussian at s
         sigma = [sigma_min + (sigma_max - sigma_min) * (1 + math.tanh(s.value(x) / 2)) / 2 for s in sig_w]
         mu_c = [min(max(m.value(x), lo - 3 * sg), lo + width + 3 * sg)
-                for m, lo, sg in zip(mu_w, lows, sigma)]
+                for m, lo, sg in zip(mu_w, lows, sigma, strict=True)]
         lo, hi = lows[D], lows[D] + width
         u = open_uniform(agent_rng)
         A, B = (lo - mu_c[D]) / sigma[D], (hi - mu_c[D]) / sigma[D]

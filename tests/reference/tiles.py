@@ -18,7 +18,7 @@ def reference_tiles(state, variables, k, exponent=0.5, normalize=True):
         tilings = list(itertools.product(range(k), repeat=len(sub)))
         for m, offs in enumerate(tilings):
             cell = 0
-            for i, o, ncell in zip(sub, offs, cells_per_var):
+            for i, o, ncell in zip(sub, offs, cells_per_var, strict=True):
                 lo, hi, n = variables[i]
                 w = (hi - lo) / n
                 x = min(max(state[i], lo), hi)

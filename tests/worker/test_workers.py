@@ -12,7 +12,6 @@ from sqlalchemy import text
 
 from service.db.engine import make_engine
 from tests.conftest import TABLES
-
 from tests.worker.test_end_to_end import free_port, kill_group, start_service, wait_done
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]

@@ -50,7 +50,7 @@ PAGE_DEFAULT = 1000
 
 
 def sweep_out(sweep: Sweep, status: str, counts: dict[str, int]) -> SweepOut:
-    return SweepOut(id=sweep.id, name=sweep.name, status=status, spec=sweep.spec,  # type: ignore[arg-type]
+    return SweepOut(id=sweep.id, name=sweep.name, status=status, spec=sweep.spec,
                     progress=Progress(**counts))
 
 
@@ -96,7 +96,7 @@ TRIAL_FIELDS = ["trial_id", "config_id", "seed", "status", "attempts", "total_re
 
 def trial_out(t: Trial, params: dict[str, Any]) -> TrialOut:
     return TrialOut(trial_id=t.id, config_id=t.config_id, params=params, seed=t.seed,
-                    status=t.status, attempts=t.attempts,  # type: ignore[arg-type]
+                    status=t.status, attempts=t.attempts,
                     total_return=t.total_return, events=t.events, seconds=t.seconds, node_id=t.node_id,
                     error=t.error)
 
