@@ -42,7 +42,8 @@ def bench(url: str, label: str) -> None:
 
     def enqueue() -> int:
         with session_scope(sessions) as session:
-            return queue.enqueue_sweep(session=session, spec=SPEC, configs=configs, seeds=seeds).id
+            return queue.enqueue_sweep(session=session, name=SPEC.name, spec=SPEC.model_dump(mode="json"),
+                                       configs=configs, seeds=seeds).id
 
     sweep_id, t_enqueue = timed(enqueue)
     _, t_topup = timed(enqueue)  # the same sweep again: every trial exists already

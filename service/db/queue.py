@@ -19,7 +19,7 @@ from sqlalchemy.orm import Session, aliased
 from core.trial import RESULTS_VERSION, TrialResult
 from service.db.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
 from service.errors import NotFound
-from service.specs import ExpandedConfig, SweepSpec
+from service.specs import ExpandedConfig
 
 CHUNK = 5000
 
@@ -47,11 +47,11 @@ def _insert(session: Session, model: type) -> Any:
 
 
 def enqueue_sweep(
-    *, session: Session, spec: SweepSpec, configs: Sequence[ExpandedConfig], seeds: Sequence[int]
+    *, session: Session, name: str, spec: dict[str, Any], configs: Sequence[ExpandedConfig], seeds: Sequence[int]
 ) -> Sweep:
-    """Store a sweep and queue its trials; trials that exist already (any earlier sweep's)
-    are reused, and failed or cancelled ones go back to pending."""
-    sweep = Sweep(name=spec.name, spec=spec.model_dump(mode="json"), status=SweepStatus.pending)
+    """Store a sweep (``spec``: as submitted) and queue its trials; trials that exist already
+    (any earlier sweep's) are reused, and failed or cancelled ones go back to pending."""
+    sweep = Sweep(name=name, spec=spec, status=SweepStatus.pending)
     session.add(sweep)
     session.flush()
     config_rows = [{"hash": c.hash, "env": c.env, "algorithm": c.algorithm, "params": c.params,

@@ -32,7 +32,8 @@ def submit(sessions, **spec):
     s = SweepSpec(**spec)
     configs, seeds = expand(s, max_trials=1_000_000)
     with session_scope(sessions) as session:
-        return queue.enqueue_sweep(session=session, spec=s, configs=configs, seeds=seeds).id
+        return queue.enqueue_sweep(session=session, name=s.name, spec=s.model_dump(mode="json"), configs=configs,
+                                   seeds=seeds).id
 
 
 def run_all(sessions, worker="w", batch=50):

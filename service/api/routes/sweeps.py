@@ -63,7 +63,8 @@ def read_sweep(session: Session, sweep: Sweep) -> SweepOut:
              responses=error_responses(413, 415, 422))
 async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep) -> Created:
     configs, seeds = await anyio.to_thread.run_sync(lambda: expand(spec, max_trials=settings.max_trials))
-    sweep = await writing(request, lambda s: queue.enqueue_sweep(session=s, spec=spec, configs=configs, seeds=seeds))
+    sweep = await writing(request, lambda s: queue.enqueue_sweep(
+        session=s, name=spec.name, spec=spec.model_dump(mode="json"), configs=configs, seeds=seeds))
     return Created(id=sweep.id, n_configs=len(configs), n_trials=len(configs) * len(seeds))
 
 
