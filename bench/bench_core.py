@@ -1,5 +1,5 @@
 """Speed of core.run_trial beside the plain reference, compile and start-up times, and
-the estimated time of the thesis' sweeps (SPEC §7) on this machine.
+the estimated time of the thesis' sweeps (design §7) on this machine.
 
 The estimate runs full-length trials of some of each sweep's own configurations: a
 trial's cost grows with the tiles that change per step, i.e. with what the agent
@@ -27,7 +27,7 @@ import core  # noqa: E402
 from service.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
-# The thesis' own C++ code on this kind of machine, microseconds per step (issue #2).
+# The thesis' own C++ code, built and timed on a machine of this kind: microseconds per step.
 THESIS_US = {("cartpole", "ac"): 23.0, ("cartpole", "catv"): 62.0, ("cartpole", "double_ac"): 1250.0,
              ("mountaincar", "ac"): 5.9, ("mountaincar", "catv"): 16.9}
 GOALS = {("mountaincar", "catv"): 400_000, ("mountaincar", "ac"): 600_000, ("cartpole", "catv"): 150_000,
@@ -98,7 +98,7 @@ def main() -> None:
     print()
     cpus = os.cpu_count() or 1
     per_sweep = 1 if args.quick else 3
-    print(f"estimated time of the sweeps of SPEC §7 (specs/thesis): {per_sweep} of each sweep's configurations"
+    print(f"estimated time of the sweeps of design §7 (specs/thesis): {per_sweep} of each sweep's configurations"
           " (fixed choice), one full-length trial each")
     print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'s/trial':>8s} {'core-hours':>11s}")
     total = 0.0

@@ -1,4 +1,4 @@
-"""The per-step loop of the three agents of SPEC §3, compiled whole.
+"""The per-step loop of the three agents of design §3, compiled whole.
 
 ``ac`` is ``catv`` with one action type (no type choice, no random draws for it).
 Learners live in two trace groups (``core.traces``):

@@ -1,4 +1,4 @@
-"""The flat parameter namespace of SPEC §1–§3: names, defaults, checks.
+"""The flat parameter namespace of design §1–§3: names, defaults, checks.
 
 A sweep spec may name any agent, environment or tile-coding parameter; this
 module is the one place that knows which names exist, which apply to which
@@ -141,7 +141,7 @@ _CATV = [
     Param("epsilon", 0.1, float, _unit_closed, "action-type exploration"),
     Param("greedy_type", "argmax", str, _one_of("argmax", "first"),
           "the greedy type, in the choice and the TD target: the critics' argmax, or always the first "
-          "(the thesis' code, whose NaN comparison never picked another; SPEC §0)"),
+          "(the thesis' code, whose NaN comparison never picked another; design §0)"),
 ]
 
 _TILES_COMMON = [
@@ -150,7 +150,7 @@ _TILES_COMMON = [
     Param("normalize_features", True, bool, _any, "unit-norm weighted features (false: binary)"),
 ]
 
-# (variable, low, high, tiles) of SPEC §2's defaults.
+# (variable, low, high, tiles) of design §2's defaults.
 _TILE_DEFAULTS = {
     "cartpole": (10, [("x", -4.8, 4.8, 10), ("x_dot", -4.0, 4.0, 20),
                       ("theta", -0.419, 0.419, 10), ("theta_dot", -2.75, 2.75, 20)]),
@@ -282,7 +282,7 @@ def tile_variables(env: str, r: Mapping[str, Any]) -> list[tuple[float, float, i
 
 
 def feature_count(env: str, r: Mapping[str, Any]) -> int:
-    """Length of the feature vector of SPEC §2 for these tile parameters."""
+    """Length of the feature vector of design §2 for these tile parameters."""
     k = r["offsets"]
     cells = [n + 1 for _, _, n in tile_variables(env, r)]
     total = 1 + k * sum(cells)

@@ -1,4 +1,4 @@
-"""The Gaussian actor of SPEC §3: spread, mean clip, sampling, log-policy gradients.
+"""The Gaussian actor of design §3: spread, mean clip, sampling, log-policy gradients.
 
 Random numbers come in as uniforms so that every sampler is a plain function of
 its inputs (one uniform per action, by the inverse CDF) and a reference
@@ -113,7 +113,7 @@ def clipped_mean(mu, sigma, lo, hi):
 
 @njit(cache=True)
 def truncation_terms(mu_c, sigma, lo, hi):
-    """(g_mu, g_s) of SPEC §3 for the normal truncated to [lo, hi]."""
+    """(g_mu, g_s) of design §3 for the normal truncated to [lo, hi]."""
     a = (lo - mu_c) / sigma
     b = (hi - mu_c) / sigma
     z = truncated_mass(a, b)

@@ -1,4 +1,4 @@
-"""Statistics of SPEC §6 (thesis §4.2.2) as pure functions over arrays.
+"""Statistics of design §6 (thesis §4.2.2) as pure functions over arrays.
 
 Per configuration: n, mean, sample standard deviation and standard error of the
 total returns (and of the event counts).  Between two configurations:

@@ -1,4 +1,4 @@
-"""Tile coding of SPEC §2: a bias tile, every single variable and every pair.
+"""Tile coding of design §2: a bias tile, every single variable and every pair.
 
 Variable ``i`` has range ``[lo_i, hi_i]`` split into ``n_i`` tiles of width
 ``w_i``; values are clipped into the range.  A subspace ``S`` (the empty set, a

@@ -1,6 +1,6 @@
 """Truncated accumulating eligibility traces at a cost per step that does not grow with L.
 
-SPEC §3: each learner keeps ``z_t = sum_{k<L} lambda^k v_{t-k}`` with
+design §3: each learner keeps ``z_t = sum_{k<L} lambda^k v_{t-k}`` with
 ``v_j = g_j x(s_j)`` and steps ``w <- w + step_t z_t`` (``step_t`` = step size
 times TD error).  Looping over the L stored vectors every step costs
 O(L x active features).  Regrouped by vector, the same sum says that ``v_j``
@@ -52,7 +52,7 @@ FEATURE = np.uint32
 
 
 def trace_length(lam: float, threshold: float) -> int:
-    """L = ceil(ln(threshold) / ln(lambda)), and 1 for lambda = 0 (SPEC §3)."""
+    """L = ceil(ln(threshold) / ln(lambda)), and 1 for lambda = 0 (design §3)."""
     if lam == 0.0:
         return 1
     return max(1, math.ceil(math.log(threshold) / math.log(lam)))

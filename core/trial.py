@@ -1,4 +1,4 @@
-"""``run_trial`` of SPEC §4: one configuration, one seed, one compiled loop."""
+"""``run_trial`` of design §4: one configuration, one seed, one compiled loop."""
 
 import time
 from collections.abc import Mapping
@@ -41,7 +41,7 @@ def trial_streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
 
 
 def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tuple[History, Group, Group]:
-    """The shared history and the critic and actor groups, with the initial weights of SPEC §3."""
+    """The shared history and the critic and actor groups, with the initial weights of design §3."""
     n = r["n_types"]
     double = algorithm == "double_ac"
     cw = coder.class_weights

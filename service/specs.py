@@ -1,4 +1,4 @@
-"""Sweep specs (SPEC §5): validation and expansion into configurations and seeds.
+"""Sweep specs (design §5): validation and expansion into configurations and seeds.
 
 A configuration is one point of the grid (the cartesian product of ``grid``) over
 ``params`` and the defaults, fully resolved by ``core.params``; its identity is a

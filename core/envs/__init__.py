@@ -1,4 +1,4 @@
-"""The two continuing environments of SPEC §1, and ``step`` for checking them."""
+"""The two continuing environments of design §1, and ``step`` for checking them."""
 
 from collections.abc import Mapping
 

@@ -1,4 +1,4 @@
-"""Cart pole as a continuing problem (SPEC §1, thesis §4.2).
+"""Cart pole as a continuing problem (design §1, thesis §4.2).
 
 | index | observation             | start / reset           |
 |-------|-------------------------|-------------------------|

@@ -1,4 +1,4 @@
-"""Mountain car with a continuous action, as a continuing problem (SPEC §1, thesis §4.3).
+"""Mountain car with a continuous action, as a continuing problem (design §1, thesis §4.3).
 
 | index | observation     | range          | start / reset                   |
 |-------|-----------------|----------------|---------------------------------|

@@ -1,4 +1,4 @@
-"""SQLAlchemy 2 models of sweeps, configurations and trials (SPEC §5, §8).
+"""SQLAlchemy 2 models of sweeps, configurations and trials (design §5, §8).
 
 A *configuration* is one fully resolved point of a grid (env, algorithm, every
 parameter, steps, curve points), identified by a content hash; a *trial* is a

@@ -1,4 +1,4 @@
-"""The environments step for step against Gymnasium's own, and the tile coder against SPEC §2."""
+"""The environments step for step against Gymnasium's own, and the tile coder against design §2."""
 
 import itertools
 

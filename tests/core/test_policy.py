@@ -47,7 +47,7 @@ def test_log_policy_gradient_equals_finite_differences(truncated, mu_pre, s_pre,
 
 
 def test_mean_clip_passes_the_gradient_through():
-    # beyond lo - 3 sigma the density no longer moves with mu; SPEC §3 passes the gradient anyway
+    # beyond lo - 3 sigma the density no longer moves with mu; design §3 passes the gradient anyway
     sigma = actor_sigma(0.0, WIDTH)
     g_mu, _ = log_policy_gradient(0.2, clipped_mean(-5.0, sigma, LO, HI), sigma, LO, HI, WIDTH, False)
     assert g_mu == pytest.approx((0.2 - (LO - 3 * sigma)) / sigma**2)
@@ -58,7 +58,7 @@ def softmax_log_prob(prefs, d):
 
 
 def test_softmax_gradient_equals_finite_differences():
-    # the type level's gradient of SPEC §3: (1[d = D] - pi(d)) per preference
+    # the type level's gradient of design §3: (1[d = D] - pi(d)) per preference
     rng = np.random.default_rng(0)
     prefs = rng.normal(size=3)
     probs = np.exp(prefs - special.logsumexp(prefs))

@@ -1,4 +1,4 @@
-"""The agents of SPEC §3 written out plainly, equation by equation, for the tests.
+"""The agents of design §3 written out plainly, equation by equation, for the tests.
 
 Dense weight vectors, traces kept as the list of their last L vectors, SciPy's
 normal and truncated-normal functions.  It draws the same random numbers in the
@@ -60,7 +60,7 @@ def open_uniform(rng):
 
 
 def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learners=None):
-    """(total_return, events, curve, record) as SPEC §3-4 define them."""
+    """(total_return, events, curve, record) as design §3-4 define them."""
     r = resolve_params(env, algorithm, params)
     coder = make_tile_coder(env, r)
     agent_rng, env_rng = trial_streams(seed)

@@ -1,4 +1,4 @@
-"""SPEC §2 written out plainly, for the tests: subspaces, offsets, cells, weights."""
+"""design §2 written out plainly, for the tests: subspaces, offsets, cells, weights."""
 
 import itertools
 import math

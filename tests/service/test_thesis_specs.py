@@ -1,4 +1,4 @@
-"""The thesis' sweeps (SPEC §7) ship as ready specs that expand to the thesis' grids."""
+"""The thesis' sweeps (design §7) ship as ready specs that expand to the thesis' grids."""
 
 import json
 from pathlib import Path
