@@ -12,6 +12,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import httpx
 import yaml
 
 from service.client import ApiError, Client
@@ -254,11 +255,20 @@ def embedded_service(db: str, lease_seconds: float = 60.0) -> "TestClient":
     return TestClient(create_app(settings, on_start=on_start, on_stop=on_stop))
 
 
+class BadInput(ValueError):
+    """What the user gave cannot be used (a file, a spec): the CLI says why and exits 2."""
+
+
 def load_spec(path: str) -> dict[str, Any]:
-    text = sys.stdin.read() if path == "-" else Path(path).read_text()
-    spec = yaml.safe_load(text)  # YAML is a superset of JSON
+    try:
+        text = sys.stdin.read() if path == "-" else Path(path).read_text()
+        spec = yaml.safe_load(text)  # YAML is a superset of JSON
+    except (OSError, UnicodeDecodeError) as e:
+        raise BadInput(f"cannot read {path}: {e}") from None
+    except yaml.YAMLError as e:
+        raise BadInput(f"{path} is neither JSON nor YAML: {e}") from None
     if not isinstance(spec, dict):
-        raise SystemExit(f"mlsweep: {path}: a spec is a mapping (JSON object)")
+        raise BadInput(f"{path}: a spec is a mapping (JSON object)")
     return spec
 
 
@@ -412,11 +422,22 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Every error is reported one way: a line on stderr, then exit 2 for bad input (a file,
+    a spec, an argument the service refuses: any 4xx) and 1 for a failure (the service did
+    not answer, or answered 5xx)."""
     args = build_parser().parse_args(argv)
     try:
         return int(args.fn(args))
+    except BadInput as e:
+        print(f"mlsweep: {e}", file=sys.stderr)
+        return 2
     except ApiError as e:
         print(f"mlsweep: {e}", file=sys.stderr)
+        return 2 if 400 <= e.status < 500 else 1
+    except httpx.HTTPError as e:
+        where = getattr(args, "url", None) or "the service"
+        print(f"mlsweep: {where} did not answer ({type(e).__name__}: {e}); is `mlsweep serve` running?",
+              file=sys.stderr)
         return 1
 
 

@@ -56,3 +56,20 @@ def test_status_says_when_pending_trials_are_of_another_results_version(capsys, 
     sweep["progress"]["pending_other_version"] = 0
     assert main(["status", "3"]) == 0
     assert "another" not in capsys.readouterr().out
+
+
+def test_every_error_is_one_line_and_its_exit_code(tmp_path, capsys):
+    """2 for bad input (a file, a spec, anything the service refuses as 4xx), 1 for a failure."""
+    assert main(["submit", str(tmp_path / "missing.json")]) == 2
+    assert "cannot read" in capsys.readouterr().err
+    (tmp_path / "list.yaml").write_text("- 1\n- 2\n")
+    assert main(["submit", str(tmp_path / "list.yaml")]) == 2
+    assert "a spec is a mapping" in capsys.readouterr().err
+    (tmp_path / "broken.yaml").write_text("name: [unclosed\n")
+    assert main(["submit", str(tmp_path / "broken.yaml")]) == 2
+    assert "neither JSON nor YAML" in capsys.readouterr().err
+    (tmp_path / "ok.json").write_text(json.dumps({"name": "x"}))
+    assert main(["submit", str(tmp_path / "ok.json"), "--url", "http://127.0.0.1:9"]) == 1  # nobody there
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "did not answer" in err and "Traceback" not in err
+    assert main(["status", "1", "--url", "http://127.0.0.1:9"]) == 1
