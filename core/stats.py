@@ -141,3 +141,41 @@ def best(samples: Mapping[K, Sequence[float] | np.ndarray]) -> K:
     if not scored:
         raise ValueError("no sample has any values")
     return max(scored, key=lambda km: km[1])[0]
+
+
+def hedges_g(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -> float | None:
+    """Standardised mean difference with the small-sample correction (Hedges' g); None where
+    undefined (a sample of fewer than two, or no spread in either)."""
+    x, y = np.asarray(a, float), np.asarray(b, float)
+    n1, n2 = len(x), len(y)
+    if n1 < 2 or n2 < 2:
+        return None
+    pooled = math.sqrt(((n1 - 1) * x.var(ddof=1) + (n2 - 1) * y.var(ddof=1)) / (n1 + n2 - 2))
+    if pooled == 0:
+        return None
+    correction = 1 - 3 / (4 * (n1 + n2) - 9)
+    return float((x.mean() - y.mean()) / pooled * correction)
+
+
+def holm(p_values: Sequence[float]) -> list[float]:
+    """Holm's step-down adjustment of a family of p-values, in the input order (the family is
+    what the caller passes: say which it is wherever an adjusted value is shown)."""
+    order = sorted(range(len(p_values)), key=lambda i: p_values[i])
+    adjusted = [0.0] * len(p_values)
+    running = 0.0
+    m = len(p_values)
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * p_values[i]))
+        adjusted[i] = running
+    return adjusted
+
+
+def curve_summary(curves: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The mean learning curve over runs (rows) and its standard error point by point;
+    a standard error of 0 for fewer than two runs, and empty curves for none."""
+    n = len(curves)
+    if n == 0:
+        return np.array([]), np.array([])
+    mean = curves.mean(axis=0)
+    se = curves.std(axis=0, ddof=1) / math.sqrt(n) if n > 1 else np.zeros_like(mean)
+    return mean, se

@@ -6,7 +6,6 @@ Holm-adjusted p-value, and each configuration the reward rate over the final 10 
 of steps and (mountain car) the step by which the first goal was reached.
 """
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,31 +36,6 @@ def fetch(client: Client, key: str, sweep_id: int, alpha: float = 0.05) -> Sweep
     sweep = client.sweep(sweep_id)
     return SweepData(key, sweep_id, sweep["spec"], client.results(sweep_id), client.significance(sweep_id, alpha),
                      client.curves(sweep_id), client.trials(sweep_id))
-
-
-def hedges_g(a: Sequence[float], b: Sequence[float]) -> float | None:
-    """Standardised mean difference with the small-sample correction; None where undefined."""
-    x, y = np.asarray(a, float), np.asarray(b, float)
-    n1, n2 = len(x), len(y)
-    if n1 < 2 or n2 < 2:
-        return None
-    pooled = math.sqrt(((n1 - 1) * x.var(ddof=1) + (n2 - 1) * y.var(ddof=1)) / (n1 + n2 - 2))
-    if pooled == 0:
-        return None
-    correction = 1 - 3 / (4 * (n1 + n2) - 9)
-    return float((x.mean() - y.mean()) / pooled * correction)
-
-
-def holm(p_values: Sequence[float]) -> list[float]:
-    """Holm's step-down adjustment, in the input order."""
-    order = sorted(range(len(p_values)), key=lambda i: p_values[i])
-    adjusted = [0.0] * len(p_values)
-    running = 0.0
-    m = len(p_values)
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (m - rank) * p_values[i]))
-        adjusted[i] = running
-    return adjusted
 
 
 def grid_axes(spec: dict[str, Any]) -> list[tuple[str, list[Any]]]:
@@ -216,14 +190,14 @@ def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str]
             for j in range(i + 1, len(parts)):
                 c = stats.compare(samples[i][s], samples[j][s], alpha)
                 rows.append((", ".join(f"{k}={_value(v)}" for k, v in zip(keys, s, strict=True)), parts[i].key,
-                             parts[j].key, c, hedges_g(samples[i][s], samples[j][s])))
+                             parts[j].key, c, stats.hedges_g(samples[i][s], samples[j][s])))
     bests = [stats.best({k: v for k, v in smp.items() if v}) for smp in samples]
     for i in range(len(parts)):
         for j in range(i + 1, len(parts)):
             a, b = samples[i][bests[i]], samples[j][bests[j]]
             rows.append((f"best: {bests[i]} vs {bests[j]}", parts[i].key, parts[j].key, stats.compare(a, b, alpha),
-                         hedges_g(a, b)))
-    adjusted = holm([r[3].p_value for r in rows])
+                         stats.hedges_g(a, b)))
+    adjusted = stats.holm([r[3].p_value for r in rows])
     lines = [f"### {title}", "", "| setting | A | B | mean A | mean B | test | p | Holm p | Hedges' g | significant |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for (setting, name_a, name_b, c, g), p_adj in zip(rows, adjusted, strict=True):

@@ -1,6 +1,7 @@
 """Shared fixtures: a results database on SQLite and on the real PostgreSQL server."""
 
 import os
+from collections.abc import Iterator
 
 import psycopg
 import pytest
@@ -9,32 +10,37 @@ from sqlalchemy import text
 
 from service.db.engine import make_engine, make_sessionmaker
 from service.db.migrate import upgrade
+from tests.support import TABLES
 from worker.dispatcher import start_ray
 
 PG_SERVER = os.environ.get("MLSWEEP_TEST_PG", "postgresql://postgres@127.0.0.1:5432")
-PG_DB = "mlsweep_test"
+PG_DB = f"mlsweep_test_{os.getpid()}"  # a database of this test run's own
 
 
-def pg_url() -> str:
-    return f"{PG_SERVER}/{PG_DB}"
+def pg_url(name: str = PG_DB) -> str:
+    return f"{PG_SERVER}/{name}"
+
+
+def create_pg_database(name: str) -> str:
+    """A new, empty database on the real server, migrated to head."""
+    with psycopg.connect(f"{PG_SERVER}/postgres", autocommit=True) as conn:
+        conn.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
+        conn.execute(f'CREATE DATABASE "{name}"')
+    upgrade(pg_url(name))
+    return pg_url(name)
+
+
+def drop_pg_database(name: str) -> None:
+    with psycopg.connect(f"{PG_SERVER}/postgres", autocommit=True) as conn:
+        conn.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
 
 
 @pytest.fixture(scope="session")
-def pg_database() -> str:
-    """A database of our own on the real server, created once and migrated to head."""
-    with psycopg.connect(f"{PG_SERVER}/postgres", autocommit=True) as conn:
-        if not conn.execute("SELECT 1 FROM pg_database WHERE datname = %s", (PG_DB,)).fetchone():
-            conn.execute(f'CREATE DATABASE "{PG_DB}"')
-    engine = make_engine(pg_url())
-    with engine.begin() as conn:  # start from nothing, whatever an earlier run left
-        conn.execute(text("DROP SCHEMA public CASCADE"))
-        conn.execute(text("CREATE SCHEMA public"))
-    engine.dispose()
-    upgrade(pg_url())
-    return pg_url()
-
-
-TABLES = "sweep_trial, sweep_config, trial, sweep, config"
+def pg_database() -> Iterator[str]:
+    """This test run's database on the real server (two runs never share one)."""
+    url = create_pg_database(PG_DB)
+    yield url
+    drop_pg_database(PG_DB)
 
 
 @pytest.fixture(params=["sqlite", pytest.param("postgres", marks=pytest.mark.postgres)])
@@ -50,6 +56,19 @@ def db_url(request, tmp_path) -> str:
         conn.execute(text(f"TRUNCATE {TABLES} RESTART IDENTITY CASCADE"))
     engine.dispose()
     return url
+
+
+@pytest.fixture(params=["sqlite", pytest.param("postgres", marks=pytest.mark.postgres)])
+def own_db_url(request, tmp_path) -> Iterator[str]:
+    """A database of this test's own, migrated to head: for a test that downgrades it."""
+    if request.param == "sqlite":
+        url = f"sqlite:///{tmp_path / 'own.db'}"
+        upgrade(url)
+        yield url
+        return
+    name = f"{PG_DB}_{request.node.name.split('[')[0][-30:]}".lower()
+    yield create_pg_database(name)
+    drop_pg_database(name)
 
 
 @pytest.fixture

@@ -85,9 +85,7 @@ def curves(*, session: Session, sweep_id: int) -> list[dict[str, Any]]:
         by_config[cid].append(np.frombuffer(blob, dtype="<f8"))
     out = []
     for cid, params in configs:
-        stack = np.array(by_config[cid])
-        n = len(stack)
-        mean = stack.mean(axis=0) if n else np.array([])
-        se = stack.std(axis=0, ddof=1) / np.sqrt(n) if n > 1 else np.zeros_like(mean)
-        out.append({"config_id": cid, "params": params, "n": n, "mean": mean.tolist(), "se": se.tolist()})
+        mean, se = stats.curve_summary(np.array(by_config[cid]))
+        out.append({"config_id": cid, "params": params, "n": len(by_config[cid]), "mean": mean.tolist(),
+                    "se": se.tolist()})
     return out

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy import stats as sp
 
-from core.stats import best, compare, significance_table, summarize
+from core.stats import best, compare, curve_summary, hedges_g, holm, significance_table, summarize
 
 
 def scipy_choice(a, b, alpha=0.05):
@@ -114,3 +114,26 @@ def test_table_and_best():
     assert best(data) == "c3"
     with pytest.raises(ValueError):
         compare([1.0, 2.0], [3.0, 4.0], alpha=1.5)
+
+
+def test_hedges_g_is_the_textbook_one():
+    a, b = [1.0, 2.0, 3.0, 4.0], [2.0, 4.0, 6.0, 8.0]
+    pooled = np.sqrt((3 * np.var(a, ddof=1) + 3 * np.var(b, ddof=1)) / 6)
+    assert hedges_g(a, b) == pytest.approx((np.mean(a) - np.mean(b)) / pooled * (1 - 3 / (4 * 8 - 9)))
+    assert hedges_g([1.0], [2.0, 3.0]) is None and hedges_g([1.0, 1.0], [2.0, 2.0]) is None
+
+
+def test_holm_by_hand():
+    # sorted 0.01, 0.03, 0.04 -> 3 * 0.01, max(0.03, 2 * 0.03), max(0.06, 1 * 0.04), in the input order
+    assert holm([0.01, 0.04, 0.03]) == pytest.approx([0.03, 0.06, 0.06])
+    assert holm([0.5, 0.6]) == pytest.approx([1.0, 1.0]) and holm([]) == []
+
+
+def test_curve_summary_is_the_mean_and_scipys_standard_error_point_by_point():
+    runs = np.random.default_rng(3).normal(size=(7, 20))
+    mean, se = curve_summary(runs)
+    np.testing.assert_allclose(mean, runs.mean(axis=0), rtol=1e-14)
+    np.testing.assert_allclose(se, sp.sem(runs, axis=0), rtol=1e-12)
+    one_mean, one_se = curve_summary(runs[:1])
+    assert (one_mean == runs[0]).all() and (one_se == 0).all()
+    assert [len(x) for x in curve_summary(np.zeros((0, 20)))] == [0, 0]

@@ -16,9 +16,7 @@ import pytest
 from sqlalchemy import text
 
 from service.db.engine import make_engine
-from tests.conftest import TABLES
-from tests.worker.test_end_to_end import free_port
-from tests.worker.test_workers import wait_for_line
+from tests.support import TABLES, free_port, wait_for_line
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
 ROOT = Path(__file__).resolve().parents[2]

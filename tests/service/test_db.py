@@ -51,7 +51,8 @@ def run_all(sessions, worker="w", batch=50):
             ran.append((c.config_id, c.seed))
 
 
-def test_migrations_match_the_models_and_go_both_ways(db_url, engine):
+def test_migrations_match_the_models_and_go_both_ways(own_db_url):
+    db_url, engine = own_db_url, make_engine(own_db_url)
     with engine.connect() as conn:
         diff = compare_metadata(MigrationContext.configure(conn), Base.metadata)
     assert diff == []
@@ -60,12 +61,15 @@ def test_migrations_match_the_models_and_go_both_ways(db_url, engine):
     upgrade(db_url)
     assert {"sweep", "config", "trial", "sweep_config", "sweep_trial"} <= set(
         inspect(make_engine(db_url)).get_table_names())
+    engine.dispose()
 
 
-def test_migration_0002_keeps_the_stored_trials_of_revision_0001_reusable(db_url, engine, sessions):
+def test_migration_0002_keeps_the_stored_trials_of_revision_0001_reusable(own_db_url):
     """A database of revision 0001 (hashes without the results version, CATV without
     greedy_type) comes out of the migration hashing as expand hashes now: a sweep submitted
     again finds all its finished trials."""
+    db_url, engine = own_db_url, make_engine(own_db_url)
+    sessions = make_sessionmaker(engine)
     grid = {"epsilon": [0.0, 0.1]}
     first = submit(sessions, grid=grid, seeds=2)
     submit(sessions, algorithm="ac", grid={"alpha_w": [0.01, 0.1]}, seeds=2)
@@ -93,6 +97,7 @@ def test_migration_0002_keeps_the_stored_trials_of_revision_0001_reusable(db_url
     assert run_all(sessions) == []
     with session_scope(sessions) as session:
         assert queue.progress(session=session, sweep_id=again) == queue.progress(session=session, sweep_id=first)
+    engine.dispose()
 
 
 def test_a_worker_runs_only_the_trials_of_its_results_version(sessions, monkeypatch):

@@ -10,7 +10,7 @@ import httpx
 import pytest
 
 from service.cli import main
-from tests.worker.test_end_to_end import free_port
+from tests.support import free_port
 
 TOKEN = "tok-7f3c9a1e5b"
 

@@ -10,13 +10,11 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 import pytest
 from matplotlib import image
 from scipy import stats as sp
 
 from service.cli import main
-from service.report import hedges_g, holm
 
 pytestmark = pytest.mark.ray
 
@@ -42,16 +40,9 @@ def test_tiny_reproduction_writes_the_report(tmp_path, local_ray):
     assert image.imread(out / "cp-multilevel-vs-single-curves.png").std() > 0
 
 
-def test_effect_size_and_holm_are_the_textbook_ones():
-    a, b = [1.0, 2.0, 3.0, 4.0], [2.0, 4.0, 6.0, 8.0]
-    pooled = np.sqrt((3 * np.var(a, ddof=1) + 3 * np.var(b, ddof=1)) / 6)
-    assert hedges_g(a, b) == pytest.approx((np.mean(a) - np.mean(b)) / pooled * (1 - 3 / (4 * 8 - 9)))
-    assert holm([0.01, 0.04, 0.03]) == pytest.approx([0.03, 0.06, 0.06])
-    assert hedges_g([1.0], [2.0, 3.0]) is None
-
 
 def test_compare_endpoint_agrees_with_scipy(local_ray, tmp_path):
-    from tests.worker.test_end_to_end import serve_in_process, wait_done
+    from tests.support import serve_in_process, wait_done
 
     url = f"sqlite:///{tmp_path / 'c.db'}"
     base = {"env": "cartpole", "steps": 500, "seeds": 6, "curve_points": 5}

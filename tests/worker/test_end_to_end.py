@@ -3,34 +3,20 @@
 import contextlib
 import os
 import signal
-import socket
 import subprocess
-import sys
-import time
+from pathlib import Path
 
 import httpx
 import numpy as np
 import pytest
+import ray
 from scipy import stats as sp
 
 import core
-from service.cli import embedded_service
+from tests.support import free_port, kill_group, serve_in_process, start_service, wait_done, wait_until
+from worker.tasks import TASK_RETRIES, run_trial_task
 
 pytestmark = pytest.mark.ray
-
-
-def serve_in_process(db_url):
-    return embedded_service(db_url, lease_seconds=30)
-
-
-def wait_done(get, sweep_id, timeout=240):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        s = get(f"/sweeps/{sweep_id}").json()
-        if s["status"] in ("done", "failed", "cancelled"):
-            return s
-        time.sleep(0.3)
-    raise AssertionError(f"sweep {sweep_id} did not finish: {s}")
 
 
 SPEC = {"name": "e2e", "env": "cartpole", "algorithm": "double_ac", "steps": 1500, "seeds": 8,
@@ -41,15 +27,14 @@ def test_sweep_over_http_equals_scipy_and_local_trials(local_ray, db_url, engine
     with serve_in_process(db_url) as client:
         created = client.post("/sweeps", json=SPEC).json()
         assert created["n_trials"] == 16
-        # the API answers promptly while the sweep runs (the loop is never blocked)
-        latencies = []
-        while client.get(f"/sweeps/{created['id']}").json()["status"] != "done":
-            start = time.perf_counter()
-            assert client.get("/health").status_code == 200
-            latencies.append(time.perf_counter() - start)
-            time.sleep(0.05)
-        assert latencies and max(latencies) < 1.0
         sweep_id = created["id"]
+
+        def ended() -> bool:  # and the API answers while the sweep runs (how fast: bench/bench_load.py)
+            assert client.get("/health").status_code == 200
+            return client.get(f"/sweeps/{sweep_id}").json()["status"] in ("done", "failed", "cancelled")
+
+        wait_until("the sweep ends", ended, every=0.05)
+        assert client.get(f"/sweeps/{sweep_id}").json()["status"] == "done"
         trials = client.get(f"/sweeps/{sweep_id}/trials").json()["trials"]
         results = client.get(f"/sweeps/{sweep_id}/results").json()["configs"]
         table = client.get(f"/sweeps/{sweep_id}/significance").json()["rows"]
@@ -101,31 +86,10 @@ def test_a_trial_that_raises_is_failed_and_the_rest_goes_on(local_ray, tmp_path,
     assert bad["seed"] == 1 and "ZeroDivisionError: the trial divided by zero" in bad["error"]
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
-def start_service(db_url, port, extra=(), stderr=subprocess.DEVNULL):
-    env = {**os.environ, "MLSWEEP_DB": db_url, "MLSWEEP_LEASE_SECONDS": "20"}
-    proc = subprocess.Popen([sys.executable, "-m", "service.cli", "serve", "--port", str(port), *extra], env=env,
-                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=stderr, text=True)
-    url = f"http://127.0.0.1:{port}"
-    for _ in range(120):
-        try:
-            if httpx.get(url + "/health", timeout=1).status_code == 200:
-                return proc, url
-        except httpx.HTTPError:
-            pass
-        time.sleep(0.5)
-    proc.kill()
-    raise AssertionError("the service did not start")
 
 
-def kill_group(proc):
-    os.killpg(proc.pid, signal.SIGKILL)  # the service and the Ray it embedded, as in a crash
-    proc.wait()
 
 
 def test_sigterm_stops_the_service_gracefully(tmp_path):
@@ -151,8 +115,7 @@ def test_sigkill_mid_sweep_then_restart_finishes_every_trial_once(tmp_path):
     proc, url = start_service(db_url, free_port())
     try:
         sid = httpx.post(url + "/sweeps", json=spec).json()["id"]
-        while httpx.get(f"{url}/sweeps/{sid}").json()["progress"]["done"] < 3:
-            time.sleep(0.2)
+        wait_until("three trials done", lambda: httpx.get(f"{url}/sweeps/{sid}").json()["progress"]["done"] >= 3)
         before = {t["trial_id"]: t for t in httpx.get(f"{url}/sweeps/{sid}/trials").json()["trials"]}
     finally:
         kill_group(proc)
@@ -164,28 +127,46 @@ def test_sigkill_mid_sweep_then_restart_finishes_every_trial_once(tmp_path):
         kill_group(proc)
     assert final["status"] == "done" and final["progress"]["done"] == 12
     assert len({(t["config_id"], t["seed"]) for t in after}) == 12 == len(after)
-    for t in after:  # what was done before the crash was not run again
-        if before[t["trial_id"]]["status"] == "done":
+    in_flight = {i for i, t in before.items() if t["status"] == "running"}
+    assert in_flight, "no trial was in flight when the service was killed"
+    for t in after:
+        if before[t["trial_id"]]["status"] == "done":  # what was done before the crash was not run again
             assert t["attempts"] == 1 and t["total_return"] == before[t["trial_id"]]["total_return"]
+    # what was in flight was claimed again (one may have been stored in the instant before the kill)
+    assert any(t["attempts"] == 2 for t in after if t["trial_id"] in in_flight)
+
+
+@ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
+def run_trial_saying_where(folder, env, algorithm, params, steps, seed, curve_points):
+    """The trial task, which first writes its worker process's pid (a file per attempt)."""
+    (Path(folder) / f"seed{seed}.{os.getpid()}").write_text("")
+    return run_trial_task._function(env, algorithm, params, steps, seed, curve_points)
 
 
 @pytest.mark.slow
-def test_killed_ray_worker_process_is_retried(local_ray, tmp_path):
+def test_killed_ray_worker_process_is_retried(local_ray, tmp_path, monkeypatch):
     db_url = f"sqlite:///{tmp_path / 'kill.db'}"
     spec = {"name": "kill", "env": "mountaincar", "algorithm": "catv", "steps": 400_000, "seeds": 2,
             "grid": {"epsilon": [0.1]}, "curve_points": 10}
+    folder = tmp_path / "attempts"
+    folder.mkdir()
+
+    class Traced:  # the dispatcher's task, with its pid written down
+        @staticmethod
+        def remote(*args):
+            return run_trial_saying_where.remote(str(folder), *args)
+
+    monkeypatch.setattr("worker.dispatcher.run_trial_task", Traced)
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
-        victims = []
-        deadline = time.monotonic() + 60
-        while not victims and time.monotonic() < deadline:
-            out = subprocess.run(["pgrep", "-f", "ray::run_trial_task"], capture_output=True, text=True)
-            victims = [int(p) for p in out.stdout.split()]
-            time.sleep(0.2)
-        assert victims, "no Ray worker was running a trial"
-        os.kill(victims[0], signal.SIGKILL)
+        first = wait_until("a trial in flight", lambda: sorted(folder.glob("seed0.*")), timeout=120)[0]
+        assert client.get(f"/sweeps/{sid}").json()["progress"]["done"] == 0  # it runs still
+        os.kill(int(first.suffix[1:]), signal.SIGKILL)  # the worker process that runs seed 0
         s = wait_done(client.get, sid)
         trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]
+    # seed 0 ran again, in another worker process, and was stored once
+    assert len(list(folder.glob("seed0.*"))) == 2
     assert s["status"] == "done" and all(t["status"] == "done" for t in trials)
-    local = core.run_trial("mountaincar", "catv", trials[0]["params"], 400_000, trials[0]["seed"], 10)
-    assert local.total_return == trials[0]["total_return"]
+    (seed0,) = [t for t in trials if t["seed"] == 0]
+    local = core.run_trial("mountaincar", "catv", seed0["params"], 400_000, 0, 10)
+    assert local.total_return == seed0["total_return"] and seed0["attempts"] == 1

@@ -15,7 +15,7 @@ from sqlalchemy import text
 import core
 from service.cli import embedded_service
 from service.db.engine import make_engine
-from tests.conftest import TABLES
+from tests.support import TABLES, wait_until
 
 pytestmark = [pytest.mark.ray, pytest.mark.slow]
 
@@ -24,14 +24,6 @@ SPEC = {"name": "outage", "env": "mountaincar", "algorithm": "catv", "steps": 25
 PG_VERSION = sorted(os.listdir("/etc/postgresql"))[0] if os.path.isdir("/etc/postgresql") else ""
 
 
-def wait_until(what: str, check, timeout: float = 240.0, every: float = 0.2):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = check()
-        if value:
-            return value
-        time.sleep(every)
-    raise AssertionError(f"{what}: not within {timeout:g} s")
 
 
 def progress(client, sid) -> dict:

@@ -7,7 +7,7 @@ import time
 import httpx
 import pytest
 
-from tests.worker.test_end_to_end import free_port, kill_group, start_service, wait_done
+from tests.support import free_port, kill_group, start_service, wait_done
 
 pytestmark = pytest.mark.ray
 SPEC = {"name": "read while running", "env": "mountaincar", "algorithm": "catv", "steps": 300_000, "seeds": 10,

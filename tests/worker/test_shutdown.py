@@ -10,8 +10,7 @@ import time
 
 import pytest
 
-from tests.worker.test_end_to_end import free_port, start_service
-from tests.worker.test_workers import wait_for_line
+from tests.support import free_port, start_service, wait_for_line
 
 pytestmark = pytest.mark.ray
 RAY_NAMES = ("ray::", "raylet", "gcs_server", "dashboard", "runtime_env")

@@ -1,33 +1,19 @@
 """Separate `mlsweep worker` processes sharing one PostgreSQL database with an API process."""
 
 import os
-import select
 import subprocess
 import sys
-import time
 
 import httpx
 import pytest
 from sqlalchemy import text
 
 from service.db.engine import make_engine
-from tests.conftest import TABLES
-from tests.worker.test_end_to_end import free_port, kill_group, start_service, wait_done
+from tests.support import TABLES, free_port, kill_group, start_service, wait_done, wait_for_line
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
 
 
-def wait_for_line(proc, text, timeout=120):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        ready, _, _ = select.select([proc.stderr], [], [], 1.0)
-        if ready:
-            line = proc.stderr.readline()
-            if text in line:
-                return
-            if not line and proc.poll() is not None:
-                break
-    raise AssertionError(f"the worker did not say {text!r}")
 
 
 def test_two_workers_and_an_api_run_a_sweep_claiming_nothing_twice(pg_database):
