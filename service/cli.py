@@ -164,7 +164,14 @@ def cmd_migrate(args: argparse.Namespace) -> int:
     return 0
 
 
-THESIS_SPECS = Path(__file__).resolve().parents[1] / "specs" / "thesis"
+def specs_folder() -> Path:
+    """The shipped specs: the top-level ``specs/`` of a checkout, or an installed wheel's copy
+    (``service/spec_files``, pyproject.toml's package data)."""
+    installed = Path(__file__).resolve().parent / "spec_files"
+    return installed if installed.is_dir() else Path(__file__).resolve().parents[1] / "specs"
+
+
+THESIS_SPECS = specs_folder() / "thesis"
 
 
 def scaled(spec: dict[str, Any], seeds: int | None, steps_scale: float) -> dict[str, Any]:

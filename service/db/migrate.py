@@ -1,16 +1,26 @@
-"""Run the Alembic migrations from code (the service upgrades to head on start)."""
+"""Run the Alembic migrations from code (the service upgrades to head on start).
+
+The migration scripts are the top-level ``alembic/`` folder of a checkout; an installed
+wheel carries them as ``service/db/migrations`` (pyproject.toml's package data), beside
+this module.
+"""
 
 from pathlib import Path
 
+from alembic import command
 from alembic.config import Config
 
-from alembic import command
+HERE = Path(__file__).resolve().parent
 
-ROOT = Path(__file__).resolve().parents[2]
+
+def migrations_folder() -> Path:
+    installed = HERE / "migrations"
+    return installed if installed.is_dir() else HERE.parents[1] / "alembic"
 
 
 def alembic_config(url: str) -> Config:
-    cfg = Config(str(ROOT / "alembic.ini"))
+    cfg = Config()
+    cfg.set_main_option("script_location", str(migrations_folder()))
     cfg.attributes["url"] = url
     cfg.attributes["configure_logger"] = False
     return cfg
