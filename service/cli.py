@@ -21,6 +21,7 @@ if TYPE_CHECKING:  # imported where used: `mlsweep submit` should not load the w
     from fastapi import FastAPI
     from fastapi.testclient import TestClient
 
+    from service.local import LocalService
     from service.settings import Settings
 
 Hook = Callable[["FastAPI"], None]
@@ -201,6 +202,7 @@ def spec_files(folders: list[Path]) -> dict[str, Path]:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
+    from service.local import LocalService, local_service
     from service.report import fetch, write_report
 
     try:
@@ -220,10 +222,11 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     kept = args.url or out / "mlsweep.db"
     with contextlib.ExitStack() as stack, _interruptible(f"finished trials are kept in {kept}; "
                                                           "the same command resumes"):
+        client: Client | LocalService
         if args.url:
             client = Client(args.url)
-        else:  # an embedded service on SQLite in the output folder
-            client = Client(http=stack.enter_context(embedded_service(f"sqlite:///{out / 'mlsweep.db'}")))
+        else:  # the store and a dispatcher in this process, on SQLite in the output folder
+            client = stack.enter_context(local_service(f"sqlite:///{out / 'mlsweep.db'}"))
         submitted = {}
         for i in ids:
             spec = scaled(json.loads(specs[i].read_text()), args.seeds, args.steps_scale)
@@ -299,7 +302,7 @@ class Progress:
             self.last = (bar, now)
 
 
-def wait_for_sweeps(client: Client, sweep_ids: list[int]) -> list[dict[str, Any]]:
+def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int]) -> list[dict[str, Any]]:
     """Poll the sweeps, showing their trials' progress summed, until every one has ended."""
     progress = Progress()
     while True:

@@ -1,5 +1,6 @@
 """The reproduction report: the thesis' tables, significance summaries, figures and
-algorithm comparisons, written from a running service's HTTP answers.
+algorithm comparisons, written from the sweeps' answers (a running service's, or the
+store's in this process).
 
 Beyond the thesis' own analysis each comparison carries Hedges' g and a
 Holm-adjusted p-value, and each configuration the reward rate over the final 10 %
@@ -9,7 +10,7 @@ of steps and (mountain car) the step by which the first goal was reached.
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import matplotlib
 
@@ -18,7 +19,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from core import stats  # noqa: E402
-from service.client import Client  # noqa: E402
+
+
+class Source(Protocol):
+    """Where a sweep's answers come from: a running service (``service.client.Client``) or
+    the store in this process (``service.local.LocalService``), in the API's shapes."""
+
+    def sweep(self, sweep_id: int) -> dict[str, Any]: ...
+    def results(self, sweep_id: int) -> list[dict[str, Any]]: ...
+    def significance(self, sweep_id: int, alpha: float = 0.05) -> dict[str, Any]: ...
+    def curves(self, sweep_id: int) -> list[dict[str, Any]]: ...
+    def trials(self, sweep_id: int) -> list[dict[str, Any]]: ...
 
 
 @dataclass
@@ -32,7 +43,7 @@ class SweepData:
     trials: list[dict[str, Any]]  # /trials
 
 
-def fetch(client: Client, key: str, sweep_id: int, alpha: float = 0.05) -> SweepData:
+def fetch(client: Source, key: str, sweep_id: int, alpha: float = 0.05) -> SweepData:
     sweep = client.sweep(sweep_id)
     return SweepData(key, sweep_id, sweep["spec"], client.results(sweep_id), client.significance(sweep_id, alpha),
                      client.curves(sweep_id), client.trials(sweep_id))

@@ -16,7 +16,7 @@ LAYERS = {
     "worker": "worker",
     "service.report": "analysis",
     "service.client": "client",
-    "service.cli": "cli",
+    "service.cli": "cli", "service.local": "cli",
     "service": "store",  # the package's __init__
 }
 MAY_IMPORT = {
@@ -24,8 +24,7 @@ MAY_IMPORT = {
     "store": {"core", "store"},
     "api": {"core", "store", "api"},
     "worker": {"core", "store", "worker"},
-    # the report still reads the sweeps through the HTTP client (`mlsweep reproduce`)
-    "analysis": {"core", "store", "analysis", "client"},
+    "analysis": {"core", "store", "analysis"},
     "client": {"client"},
     "cli": set(LAYERS.values()),
 }

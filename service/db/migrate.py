@@ -7,8 +7,9 @@ this module.
 
 from pathlib import Path
 
-from alembic import command
 from alembic.config import Config
+
+from alembic import command
 
 HERE = Path(__file__).resolve().parent
 

@@ -1,0 +1,85 @@
+"""The service's submit and reads in this process, straight on the results store, with the
+answers the HTTP API gives (`mlsweep reproduce` without `--url`: no HTTP inside one process).
+
+``LocalService`` has the methods of ``service.client.Client`` that the command line uses, so
+either serves the same code; its dispatcher runs in a thread of this process, on an embedded
+Ray, while it is open.
+"""
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from service.db import pages, queue, results
+from service.db.engine import Store, is_sqlite
+from service.db.migrate import upgrade
+from service.db.models import Sweep, Trial
+from service.errors import NotFound
+from service.settings import Settings
+from service.specs import SweepSpec, expand
+from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
+
+
+def trial_json(t: Trial, params: dict[str, Any]) -> dict[str, Any]:
+    """A trial as ``GET /sweeps/{id}/trials`` shows it."""
+    return {"trial_id": t.id, "config_id": t.config_id, "params": params, "seed": t.seed, "status": t.status,
+            "attempts": t.attempts, "total_return": t.total_return, "events": t.events, "seconds": t.seconds,
+            "node_id": t.node_id, "error": t.error}
+
+
+class LocalService:
+    def __init__(self, store: Store, settings: Settings) -> None:
+        self.store = store
+        self.settings = settings
+
+    def submit(self, spec: dict[str, Any]) -> dict[str, Any]:
+        parsed = SweepSpec(**spec)
+        configs, seeds = expand(parsed, max_trials=self.settings.max_trials)
+        with self.store.write() as session:
+            sweep = queue.enqueue_sweep(session=session, name=parsed.name, spec=parsed.model_dump(mode="json"),
+                                        configs=configs, seeds=seeds)
+        return {"id": sweep.id, "n_configs": len(configs), "n_trials": len(configs) * len(seeds)}
+
+    def sweep(self, sweep_id: int) -> dict[str, Any]:
+        with self.store.read() as session:
+            sweep = session.get(Sweep, sweep_id)
+            if sweep is None:
+                raise NotFound(f"sweep {sweep_id} not found")
+            counts = queue.progress(session=session, sweep_id=sweep_id)
+            return {"id": sweep.id, "name": sweep.name, "status": queue.derive_status(sweep.status, counts),
+                    "spec": sweep.spec, "progress": counts}
+
+    def results(self, sweep_id: int) -> list[dict[str, Any]]:
+        with self.store.read() as session:
+            return results.summaries(session=session, sweep_id=sweep_id)
+
+    def significance(self, sweep_id: int, alpha: float = 0.05) -> dict[str, Any]:
+        with self.store.read() as session:
+            return {"alpha": alpha, "rows": results.significance(session=session, sweep_id=sweep_id, alpha=alpha)}
+
+    def curves(self, sweep_id: int) -> list[dict[str, Any]]:
+        with self.store.read() as session:
+            return results.curves(session=session, sweep_id=sweep_id)
+
+    def trials(self, sweep_id: int) -> list[dict[str, Any]]:
+        with self.store.read() as session:
+            params = pages.sweep_params(session=session, sweep_id=sweep_id)
+        return [trial_json(t, params[t.config_id]) for t in pages.all_trials(self.store.read, sweep_id)]
+
+
+@contextmanager
+def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService]:
+    """A ``LocalService`` on ``db`` with its dispatcher running, for as long as it is open."""
+    settings = Settings(db=db, lease_seconds=lease_seconds)
+    upgrade(db)
+    store = Store.open(db, pool_size=2)
+    started = start_ray(None)
+    thread = DispatcherThread(Dispatcher(store.writes, lease_seconds=lease_seconds, exclusive=is_sqlite(db)))
+    thread.start()
+    try:
+        yield LocalService(store, settings)
+    finally:
+        thread.join(timeout=10)
+        if started:
+            stop_ray()
+        store.close()
