@@ -13,18 +13,11 @@ from typing import Any
 from service.db import pages, queue, results
 from service.db.engine import Store, is_sqlite
 from service.db.migrate import upgrade
-from service.db.models import Sweep, Trial
+from service.db.models import Sweep
 from service.errors import NotFound
 from service.settings import Settings
 from service.specs import SweepSpec, expand
 from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
-
-
-def trial_json(t: Trial, params: dict[str, Any]) -> dict[str, Any]:
-    """A trial as ``GET /sweeps/{id}/trials`` shows it."""
-    return {"trial_id": t.id, "config_id": t.config_id, "params": params, "seed": t.seed, "status": t.status,
-            "attempts": t.attempts, "total_return": t.total_return, "events": t.events, "seconds": t.seconds,
-            "node_id": t.node_id, "error": t.error}
 
 
 class LocalService:
@@ -64,7 +57,7 @@ class LocalService:
     def trials(self, sweep_id: int) -> list[dict[str, Any]]:
         with self.store.read() as session:
             params = pages.sweep_params(session=session, sweep_id=sweep_id)
-        return [trial_json(t, params[t.config_id]) for t in pages.all_trials(self.store.read, sweep_id)]
+        return [pages.trial_fields(t, params[t.config_id]) for t in pages.all_trials(self.store.read, sweep_id)]
 
 
 @contextmanager

@@ -39,6 +39,13 @@ def trial_page(*, session: Session, sweep_id: int, after: int, limit: int) -> Pa
     return Page(shown, shown[-1][0].id if len(rows) > limit else None)
 
 
+def trial_fields(t: Trial, params: dict[str, Any]) -> dict[str, Any]:
+    """A trial as the API shows it (``GET /sweeps/{id}/trials``)."""
+    return {"trial_id": t.id, "config_id": t.config_id, "params": params, "seed": t.seed, "status": t.status,
+            "attempts": t.attempts, "total_return": t.total_return, "events": t.events, "seconds": t.seconds,
+            "node_id": t.node_id, "error": t.error}
+
+
 def sweep_params(*, session: Session, sweep_id: int) -> dict[int, dict[str, Any]]:
     """Every configuration of the sweep: its id and resolved parameters."""
     return dict(session.execute(

@@ -96,10 +96,7 @@ TRIAL_FIELDS = ["trial_id", "config_id", "seed", "status", "attempts", "total_re
 
 
 def trial_out(t: Trial, params: dict[str, Any]) -> TrialOut:
-    return TrialOut(trial_id=t.id, config_id=t.config_id, params=params, seed=t.seed,
-                    status=t.status, attempts=t.attempts,
-                    total_return=t.total_return, events=t.events, seconds=t.seconds, node_id=t.node_id,
-                    error=t.error)
+    return TrialOut(**pages.trial_fields(t, params))
 
 
 @router.get("/sweeps/{sweep_id}/trials", response_model=TrialList,
@@ -133,7 +130,8 @@ def _csv(store: Store, sweep_id: int, params: dict[int, dict[str, Any]]) -> Iter
     writer.writerow(TRIAL_FIELDS + names)
     for i, t in enumerate(pages.all_trials(store.read, sweep_id), start=1):
         p = params[t.config_id]
-        writer.writerow([getattr(trial_out(t, p), f) for f in TRIAL_FIELDS] + [p.get(n) for n in names])
+        fields = pages.trial_fields(t, p)
+        writer.writerow([fields[f] for f in TRIAL_FIELDS] + [p.get(n) for n in names])
         if i % 1000 == 0:
             yield out.getvalue()
             out.seek(0)
