@@ -203,7 +203,7 @@ def spec_files(folders: list[Path]) -> dict[str, Path]:
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from service.local import LocalService, local_service
-    from service.report import fetch, write_report
+    from service.report import fetch, load_comparisons, write_report
 
     try:
         specs = spec_files([Path(d) for d in args.specs or [THESIS_SPECS]])
@@ -237,7 +237,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     wall = time.monotonic() - start
     header = (f"Sweeps: {', '.join(ids)}; seeds {args.seeds or 'as specified'}, steps x {args.steps_scale:g}; "
               f"wall time {wall / 60:.1f} min on {os.cpu_count()} CPUs.")
-    path = write_report(data, out, header)
+    path = write_report(data, out, header, load_comparisons(specs_folder() / "comparisons.yaml"))
     print(f"report: {path} ({wall / 60:.1f} min)")
     return 0
 

@@ -17,6 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import yaml  # noqa: E402
 
 from core import stats  # noqa: E402
 
@@ -220,34 +221,18 @@ def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str]
     return "\n".join(lines)
 
 
-COMPARISONS = [
-    ("Cart pole: multilevel (truncated, clipped) vs single-level (thesis fig. 4.9)",
-     ["cp-low-step-truncated", "cp-low-step-clipped", "cp-single"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car: multilevel (clipped, truncated) vs single-level (thesis fig. 4.17)",
-     ["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car: multilevel (clipped) vs single-level (thesis fig. 4.17, without the truncated sweep)",
-     ["mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car: double actor-critic (not run by the thesis) vs CATV (clipped) vs single-level",
-     ["mc-double-ac", "mc-low-step-clipped", "mc-single"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car, every start at -0.5 (as the thesis' code): multilevel (clipped) vs single-level",
-     ["mc-low-step-clipped-fixed-start", "mc-single-fixed-start"], ["alpha_w", "alpha_theta"]),
-    ("Cart pole: multilevel with a stable type-level critic (alpha_w_hat 1e-4) vs single-level",
-     ["cp-low-step-stable-type-critic", "cp-single"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car CATV: the greedy type of the thesis' code (always backward) vs the argmax",
-     ["mc-epsilon-thesis-greedy", "mc-epsilon"], ["epsilon"]),
-    ("Mountain car CATV, clipped: the greedy type of the thesis' code vs the argmax",
-     ["mc-low-step-clipped-thesis-greedy", "mc-low-step-clipped"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car CATV, truncated: the greedy type of the thesis' code vs the argmax",
-     ["mc-low-step-truncated-thesis-greedy", "mc-low-step-truncated"], ["alpha_w", "alpha_theta"]),
-    ("Mountain car, the thesis' greedy type: multilevel (clipped, truncated) vs single-level (as fig. 4.17)",
-     ["mc-low-step-clipped-thesis-greedy", "mc-low-step-truncated-thesis-greedy", "mc-single"],
-     ["alpha_w", "alpha_theta"]),
-]
-CURVES = [("cp-multilevel-vs-single", "cp-low-step-clipped", "cp-single"),
-          ("cp-stable-multilevel-vs-single", "cp-low-step-stable-type-critic", "cp-single"),
-          ("mc-multilevel-vs-single", "mc-low-step-clipped", "mc-single"),
-          ("mc-thesis-greedy-vs-single", "mc-epsilon-thesis-greedy", "mc-single"),
-          ("mc-fixed-start-multilevel-vs-single", "mc-low-step-clipped-fixed-start", "mc-single-fixed-start")]
+@dataclass(frozen=True)
+class Comparisons:
+    """Which sweeps the report compares (``specs/comparisons.yaml``)."""
+
+    tables: list[tuple[str, list[str], list[str]]]  # (title, sweep ids, the settings compared)
+    curves: list[tuple[str, list[str]]]  # (figure name, sweep ids)
+
+
+def load_comparisons(path: Path) -> Comparisons:
+    data = yaml.safe_load(path.read_text())
+    return Comparisons([(c["title"], list(c["sweeps"]), list(c["settings"])) for c in data["comparisons"]],
+                       [(c["name"], list(c["sweeps"])) for c in data["curves"]])
 
 
 def compute_summary(sweeps: dict[str, SweepData]) -> str:
@@ -259,7 +244,7 @@ def compute_summary(sweeps: dict[str, SweepData]) -> str:
             f"{sum(seconds.values()) / 3600:.2f} core-hours.")
 
 
-def write_report(sweeps: dict[str, SweepData], out: Path, header: str) -> Path:
+def write_report(sweeps: dict[str, SweepData], out: Path, header: str, comparisons: Comparisons) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     parts = [f"# Reproduction of the thesis' experiments\n\n{header} {compute_summary(sweeps)}\n"]
     for key, d in sweeps.items():
@@ -274,21 +259,21 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str) -> Path:
         parts += [significance_summary(d), "", f"![{key}]({fig.name})", "", "Beyond the thesis:", "",
                   extra_measures(d), ""]
     written: list[set[str]] = []
-    for title, keys, params in COMPARISONS:
+    for title, keys, params in comparisons.tables:
         # a comparison of fewer sweeps only stands in for a fuller one that cannot be made
         if all(k in sweeps for k in keys) and not any(set(keys) <= w for w in written):
             parts += [algorithm_comparison(title, [sweeps[k] for k in keys], params), ""]
             written.append(set(keys))
-    for name, multi, single in CURVES:
-        if multi in sweeps and single in sweeps:
+    for name, keys in comparisons.curves:
+        if all(k in sweeps for k in keys):
             series = []
-            for key in (multi, single):
+            for key in keys:
                 d = sweeps[key]
                 by_id = returns_by_config(d)
                 best_id = stats.best({k: v for k, v in by_id.items() if v})
                 curve = next(c for c in d.curves if c["config_id"] == best_id)
                 series.append((f"{key} (best: {_label(curve['params'], [n for n, _ in grid_axes(d.spec)])})", curve))
-            fig = curves_figure(name, series, sweeps[multi].spec["steps"], out)
+            fig = curves_figure(name, series, sweeps[keys[0]].spec["steps"], out)
             parts += [f"### Learning curves: {name}", "", f"![{name}]({fig.name})", ""]
     path = out / "README.md"
     path.write_text("\n".join(parts))

@@ -64,3 +64,17 @@ def test_a_variant_is_its_thesis_sweep_with_only_the_named_parameters_changed(sw
     variant, thesis = load(SPECS.parent / "extra" / f"{sweep_id}.json"), load(SPECS / f"{base_id}.json")
     assert variant.model_dump(exclude={"name", "params"}) == thesis.model_dump(exclude={"name", "params"})
     assert variant.params == {**thesis.params, **changed}
+
+
+def test_every_comparison_names_shipped_sweeps():
+    from service.report import load_comparisons
+
+    comparisons = load_comparisons(SPECS.parent / "comparisons.yaml")
+    shipped = {p.stem for p in SPECS.parent.glob("*/*.json")}
+    assert comparisons.tables and comparisons.curves
+    for title, keys, settings in comparisons.tables:
+        assert set(keys) <= shipped, title
+        for key in keys:  # the settings compared are swept by every sweep of the comparison
+            assert set(settings) <= set(json.loads((next(SPECS.parent.glob(f"*/{key}.json"))).read_text())["grid"])
+    for name, keys in comparisons.curves:
+        assert set(keys) <= shipped and len(keys) == 2, name
