@@ -80,7 +80,7 @@ async def show_sweep(request: Request, sweep_id: SweepId) -> SweepOut:
 
 
 @router.post("/sweeps/{sweep_id}/cancel", response_model=SweepOut, dependencies=[WriteAuth],
-             responses=READ_ONE)
+             responses=error_responses(404, 413, 415, 422))  # a body, though none is read, is guarded
 async def cancel_sweep(request: Request, sweep_id: SweepId) -> SweepOut:
     def cancel(session: Session) -> SweepOut:
         sweep = get_sweep(session, sweep_id)
