@@ -49,8 +49,8 @@ def serve_in_process(db_url: str):  # noqa: ANN201 - a TestClient to use as a co
 
 
 def start_service(db_url: str, port: int, extra: tuple[str, ...] | list[str] = (),
-                  stderr: Any = subprocess.DEVNULL) -> tuple[subprocess.Popen, str]:
-    env = {**os.environ, "MLSWEEP_DB": db_url, "MLSWEEP_LEASE_SECONDS": "20"}
+                  stderr: Any = subprocess.DEVNULL, env: dict[str, str] | None = None) -> tuple[subprocess.Popen, str]:
+    env = {**os.environ, "MLSWEEP_DB": db_url, "MLSWEEP_LEASE_SECONDS": "20", **(env or {})}
     proc = subprocess.Popen([sys.executable, "-m", "service.cli", "serve", "--port", str(port), *extra], env=env,
                             start_new_session=True, stdout=subprocess.DEVNULL, stderr=stderr, text=True)
     url = f"http://127.0.0.1:{port}"
