@@ -52,6 +52,12 @@ def test_sweep_over_http_equals_scipy_and_local_trials(local_ray, db_url, engine
     assert row["p_value"] == pytest.approx(sp.ttest_ind(a, b, equal_var=row["equal_var"]).pvalue, rel=1e-12)
     assert row["variance_test"] == ("bartlett" if row["normal_a"] and row["normal_b"] else "levene")
     assert len(curves) == 2 and len(curves[0]["mean"]) == 15
+    for c in curves:  # each configuration's curve: the mean of its seeds' run_trial curves, and SciPy's sem
+        params = next(t["params"] for t in trials if t["config_id"] == c["config_id"])
+        runs = np.array([core.run_trial("cartpole", "double_ac", params, 1500, s, 15).curve for s in range(8)])
+        np.testing.assert_allclose(c["mean"], runs.mean(axis=0), rtol=1e-12)
+        np.testing.assert_allclose(c["se"], sp.sem(runs, axis=0), rtol=1e-9, atol=1e-15)
+        assert c["n"] == 8
     # a stored trial is core.run_trial with the parameters the API shows (defaults included)
     t = trials[5]
     local = core.run_trial("cartpole", "double_ac", t["params"], 1500, t["seed"], 15)
