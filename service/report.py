@@ -107,7 +107,8 @@ def significance_summary(data: SweepData) -> str:
 
 
 def extra_measures(data: SweepData) -> str:
-    """Reward rate over the final 10 % of steps; for mountain car the step of the first goal."""
+    """Reward rate over the final 10 % of steps (from the last curve point at or before 90 %);
+    for mountain car the step of the first goal."""
     steps = data.spec["steps"]
     names = [n for n, _ in grid_axes(data.spec)]
     lines = ["| configuration | reward rate, final 10 % | first goal by step (median over seeds) |",
@@ -117,10 +118,11 @@ def extra_measures(data: SweepData) -> str:
         if not len(mean):
             continue
         points = (np.arange(1, len(mean) + 1) * steps) // len(mean)
-        k = int(np.searchsorted(points, 0.9 * steps))
-        k = min(k, len(mean) - 1)
-        total_end, total_k = mean[-1] * points[-1], mean[k - 1] * points[k - 1] if k > 0 else 0.0
-        rate = (total_end - total_k) / (points[-1] - (points[k - 1] if k > 0 else 0))
+        # from the last checkpoint at or before 90 % of the steps (the start if there is none)
+        k = int(np.searchsorted(points, 0.9 * steps, side="right")) - 1
+        k = min(k, len(mean) - 2)
+        start, total_start = (points[k], mean[k] * points[k]) if k >= 0 else (0, 0.0)
+        rate = (mean[-1] * points[-1] - total_start) / (points[-1] - start)
         first = "-"
         if data.spec["env"] == "mountaincar":
             # goals so far = steps so far + return so far; the first checkpoint with one
