@@ -5,6 +5,7 @@ not store and stores them when it can, and the sweep ends with every (configurat
 stored exactly once, equal to ``core.run_trial``."""
 
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -52,6 +53,8 @@ def assert_every_trial_once_and_exact(client, sid) -> None:
 
 
 @pytest.mark.postgres
+@pytest.mark.skipif(not PG_VERSION or not shutil.which("pg_ctlcluster"),
+                    reason="restarts the PostgreSQL server, which needs it local with pg_ctlcluster")
 def test_postgres_restarted_then_stopped_for_30_s_mid_sweep(local_ray, pg_database, caplog):
     engine = make_engine(pg_database)
     with engine.begin() as conn:
