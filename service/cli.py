@@ -39,27 +39,16 @@ def dispatcher_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hoo
     """(on_start, on_stop) that run a dispatcher thread in the app's process (an embedded
     service in one process: `reproduce`, tests); it is the database's only dispatcher, so it
     takes back at once what a killed predecessor left running."""
-    from service.db.engine import is_sqlite, make_engine, make_sessionmaker
-    from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
+    from service.db.engine import Store, is_sqlite
+    from worker.dispatcher import dispatching
 
-    threads: list[DispatcherThread] = []
-    started: list[bool] = []
+    running = contextlib.ExitStack()
 
     def on_start(app: "FastAPI") -> None:
-        started.append(start_ray(ray_address))
-        sessions = make_sessionmaker(make_engine(settings.db, pool_size=2))
-        thread = DispatcherThread(Dispatcher(sessions, lease_seconds=settings.lease_seconds,
-                                             exclusive=is_sqlite(settings.db)))
-        thread.start()
-        threads.append(thread)
+        store = running.enter_context(contextlib.closing(Store.open(settings.db, pool_size=2)))
+        running.enter_context(dispatching(store.writes, settings.lease_seconds, is_sqlite(settings.db), ray_address))
 
-    def on_stop(app: "FastAPI") -> None:
-        for t in threads:
-            t.join(timeout=10)
-        if any(started):
-            stop_ray()  # the Ray it started ends with it, none of its processes left behind
-
-    return on_start, on_stop
+    return on_start, lambda app: running.close()
 
 
 def dispatcher_process_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hook, Hook]:

@@ -7,17 +7,15 @@ Ray, while it is open.
 """
 
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import closing, contextmanager
 from typing import Any
 
 from service.db import pages, queue, results
 from service.db.engine import Store, is_sqlite
 from service.db.migrate import upgrade
-from service.db.models import Sweep
-from service.errors import NotFound
 from service.settings import Settings
 from service.specs import SweepSpec, expand
-from worker.dispatcher import Dispatcher, DispatcherThread, start_ray, stop_ray
+from worker.dispatcher import dispatching
 
 
 class LocalService:
@@ -35,12 +33,7 @@ class LocalService:
 
     def sweep(self, sweep_id: int) -> dict[str, Any]:
         with self.store.read() as session:
-            sweep = session.get(Sweep, sweep_id)
-            if sweep is None:
-                raise NotFound(f"sweep {sweep_id} not found")
-            counts = queue.progress(session=session, sweep_id=sweep_id)
-            return {"id": sweep.id, "name": sweep.name, "status": queue.derive_status(sweep.status, counts),
-                    "spec": sweep.spec, "progress": counts}
+            return pages.sweep_view(session, pages.get_sweep(session, sweep_id))
 
     def results(self, sweep_id: int) -> list[dict[str, Any]]:
         with self.store.read() as session:
@@ -63,16 +56,6 @@ class LocalService:
 @contextmanager
 def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService]:
     """A ``LocalService`` on ``db`` with its dispatcher running, for as long as it is open."""
-    settings = Settings(db=db, lease_seconds=lease_seconds)
     upgrade(db)
-    store = Store.open(db, pool_size=2)
-    started = start_ray(None)
-    thread = DispatcherThread(Dispatcher(store.writes, lease_seconds=lease_seconds, exclusive=is_sqlite(db)))
-    thread.start()
-    try:
-        yield LocalService(store, settings)
-    finally:
-        thread.join(timeout=10)
-        if started:
-            stop_ray()
-        store.close()
+    with closing(Store.open(db, pool_size=2)) as store, dispatching(store.writes, lease_seconds, is_sqlite(db)):
+        yield LocalService(store, Settings(db=db, lease_seconds=lease_seconds))

@@ -15,7 +15,8 @@ import socket
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import ray
@@ -200,6 +201,8 @@ class Dispatcher:
 
     def _renew(self) -> None:
         held = list(self._in_flight.values()) + [c.trial_id for c in self._claimed]
+        if not held and self._down_since is None:
+            return  # after an outage it asks all the same: the probe of whether the database is back
         with session_scope(self.sessions) as session:
             queue.renew_lease(session=session, trial_ids=held, worker=self.name, lease_seconds=self.lease_seconds)
 
@@ -227,3 +230,19 @@ class DispatcherThread:
     def join(self, timeout: float | None = None) -> None:
         self.stop.set()
         self.thread.join(timeout)
+
+
+@contextmanager
+def dispatching(sessions: sessionmaker[Session], lease_seconds: float, exclusive: bool,
+                ray_address: str | None = None) -> Iterator[Dispatcher]:
+    """A dispatcher in a thread of this process while the context is open, on the cluster at
+    ``ray_address`` or an embedded Ray; a Ray it started ends with it, none of its processes left."""
+    started = start_ray(ray_address)
+    thread = DispatcherThread(Dispatcher(sessions, lease_seconds=lease_seconds, exclusive=exclusive))
+    thread.start()
+    try:
+        yield thread.dispatcher
+    finally:
+        thread.join(timeout=10)
+        if started:
+            stop_ray()

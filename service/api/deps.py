@@ -18,8 +18,7 @@ from sqlalchemy.orm import Session
 
 from service.db.aggregates import AggregateCache
 from service.db.engine import Store
-from service.db.models import Sweep
-from service.errors import NotFound, Unauthorized
+from service.errors import Unauthorized
 from service.settings import Settings
 
 MAX_ID = 2**62
@@ -44,13 +43,6 @@ async def reading(request: Request, work: Callable[[Session], T]) -> T:
 async def writing(request: Request, work: Callable[[Session], T]) -> T:
     """``work(session)`` in a transaction that commits when it returns."""
     return await _in_transaction(request.app.state.store.write, work)
-
-
-def get_sweep(session: Session, sweep_id: int) -> Sweep:
-    sweep = session.get(Sweep, sweep_id)
-    if sweep is None:
-        raise NotFound(f"sweep {sweep_id} not found")
-    return sweep
 
 
 async def get_store(request: Request) -> Store:

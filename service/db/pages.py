@@ -2,7 +2,8 @@
 the previous page (keyset pages: a page costs the same wherever it starts, and a trial
 finishing meanwhile neither repeats nor skips a row)."""
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from typing import Any
 
@@ -11,6 +12,7 @@ from sqlalchemy.orm import Session
 
 from service.db import queue
 from service.db.models import Config, Sweep, SweepConfig, SweepTrial, Trial
+from service.errors import NotFound
 
 
 @dataclass(frozen=True)
@@ -19,13 +21,30 @@ class Page:
     next: int | None  # the last id of this page when more may follow
 
 
+def get_sweep(session: Session, sweep_id: int) -> Sweep:
+    sweep = session.get(Sweep, sweep_id)
+    if sweep is None:
+        raise NotFound(f"sweep {sweep_id} not found")
+    return sweep
+
+
+def sweep_fields(sweep: Sweep, counts: dict[str, int]) -> dict[str, Any]:
+    """A sweep as the API shows it (``GET /sweeps/{id}``): its status derived from ``counts``,
+    its ``progress``."""
+    return {"id": sweep.id, "name": sweep.name, "status": queue.derive_status(sweep.status, counts),
+            "spec": sweep.spec, "progress": counts}
+
+
+def sweep_view(session: Session, sweep: Sweep) -> dict[str, Any]:
+    return sweep_fields(sweep, queue.progress(session=session, sweep_id=sweep.id))
+
+
 def sweep_page(*, session: Session, after: int, limit: int) -> Page:
-    """Sweeps with an id above ``after``, each as ``(sweep, status, progress)``."""
+    """Sweeps with an id above ``after``, each as ``sweep_fields``."""
     sweeps = list(session.scalars(select(Sweep).where(Sweep.id > after).order_by(Sweep.id).limit(limit + 1)))
     shown = sweeps[:limit]
     counts = queue.progress_of(session=session, sweep_ids=[s.id for s in shown]) if shown else {}
-    items = [(s, queue.derive_status(s.status, counts[s.id]), counts[s.id]) for s in shown]
-    return Page(items, shown[-1].id if len(sweeps) > limit else None)
+    return Page([sweep_fields(s, counts[s.id]) for s in shown], shown[-1].id if len(sweeps) > limit else None)
 
 
 def trial_page(*, session: Session, sweep_id: int, after: int, limit: int) -> Page:
@@ -60,7 +79,8 @@ def trial_rows(*, session: Session, sweep_id: int, after: int, limit: int) -> li
         .where(SweepTrial.sweep_id == sweep_id, Trial.id > after).order_by(Trial.id).limit(limit)))
 
 
-def all_trials(read: Any, sweep_id: int, page: int = 1000) -> Iterator[Trial]:
+def all_trials(read: Callable[[], AbstractContextManager[Session]], sweep_id: int,
+               page: int = 1000) -> Iterator[Trial]:
     """Every trial of the sweep, a page per short read transaction (``read``: ``Store.read``),
     so a long export holds no transaction open and keeps no more than a page in memory."""
     after = 0

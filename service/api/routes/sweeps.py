@@ -19,7 +19,6 @@ from service.api.deps import (
     StoreDep,
     SweepId,
     WriteAuth,
-    get_sweep,
     reading,
     writing,
 )
@@ -27,12 +26,12 @@ from service.api.errors import error_responses
 from service.db import pages, queue, results
 from service.db.aggregates import AggregateCache
 from service.db.engine import Store
-from service.db.models import Sweep, Trial
+from service.db.models import Trial
+from service.db.pages import get_sweep
 from service.schemas import (
     Comparison,
     Created,
     Curves,
-    Progress,
     Results,
     Significance,
     SweepList,
@@ -49,14 +48,8 @@ READ_ONE = error_responses(404, 422)
 PAGE_DEFAULT = 1000
 
 
-def sweep_out(sweep: Sweep, status: str, counts: dict[str, int]) -> SweepOut:
-    return SweepOut(id=sweep.id, name=sweep.name, status=status, spec=sweep.spec,
-                    progress=Progress(**counts))
-
-
-def read_sweep(session: Session, sweep: Sweep) -> SweepOut:
-    counts = queue.progress(session=session, sweep_id=sweep.id)
-    return sweep_out(sweep, queue.derive_status(sweep.status, counts), counts)
+def read_sweep(session: Session, sweep_id: int) -> SweepOut:
+    return SweepOut(**pages.sweep_view(session, get_sweep(session, sweep_id)))
 
 
 @router.post("/sweeps", status_code=201, response_model=Created, dependencies=[WriteAuth],
@@ -71,22 +64,22 @@ async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep)
 @router.get("/sweeps", response_model=SweepList, responses=READ)
 async def list_sweeps(request: Request, limit: Limit = PAGE_DEFAULT, after: After = 0) -> SweepList:
     page = await reading(request, lambda s: pages.sweep_page(session=s, after=after, limit=limit))
-    return SweepList(sweeps=[sweep_out(*item) for item in page.items], next=page.next)
+    return SweepList(sweeps=[SweepOut(**fields) for fields in page.items], next=page.next)
 
 
 @router.get("/sweeps/{sweep_id}", response_model=SweepOut, responses=READ_ONE)
 async def show_sweep(request: Request, sweep_id: SweepId) -> SweepOut:
-    return await reading(request, lambda s: read_sweep(s, get_sweep(s, sweep_id)))
+    return await reading(request, lambda s: read_sweep(s, sweep_id))
 
 
 @router.post("/sweeps/{sweep_id}/cancel", response_model=SweepOut, dependencies=[WriteAuth],
              responses=error_responses(404, 413, 415, 422))  # a body, though none is read, is guarded
 async def cancel_sweep(request: Request, sweep_id: SweepId) -> SweepOut:
     def cancel(session: Session) -> SweepOut:
-        sweep = get_sweep(session, sweep_id)
+        get_sweep(session, sweep_id)  # a 404 before anything changes
         queue.cancel_sweep(session=session, sweep_id=sweep_id)
-        session.refresh(sweep)
-        return read_sweep(session, sweep)
+        session.expire_all()  # the cancel's UPDATEs bypassed the loaded sweep
+        return read_sweep(session, sweep_id)
 
     return await writing(request, cancel)
 
