@@ -66,13 +66,14 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from service.api.app import create_app
 
     settings = _settings(args)
-    if not is_loopback(args.host) and not settings.api_token and not args.allow_unauthenticated:
+    exposed = not settings.api_token and not is_loopback(args.host)
+    if exposed and not args.allow_unauthenticated:
         print(f"mlsweep serve: refusing to listen on {args.host} without MLSWEEP_API_TOKEN: anyone who can "
               "reach it could submit and cancel sweeps. Set MLSWEEP_API_TOKEN (clients send it as "
               "'Authorization: Bearer <token>'), or pass --allow-unauthenticated on a network you trust.",
               file=sys.stderr)
         return 2
-    if not is_loopback(args.host) and not settings.api_token:
+    if exposed:
         print(f"mlsweep serve: listening on {args.host} without a token (--allow-unauthenticated): anyone who "
               "can reach it can submit and cancel sweeps", file=sys.stderr, flush=True)
     on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_process_hooks(settings, args.ray_address)
