@@ -3,9 +3,9 @@
 from logging.config import fileConfig
 
 from alembic import context
-from service.db.engine import make_engine
-from service.db.models import Base
 from service.settings import get_settings
+from service.store.engine import make_engine
+from service.store.models import Base
 
 config = context.config
 if config.config_file_name is not None and config.attributes.get("configure_logger", True):

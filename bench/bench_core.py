@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
-from service.specs import SweepSpec, expand  # noqa: E402
+from service.store.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
 # The thesis' own C++ code, built and timed on a machine of this kind: microseconds per step.

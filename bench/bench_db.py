@@ -17,11 +17,11 @@ from sqlalchemy import text, update
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from service.db import queue, results  # noqa: E402
-from service.db.engine import make_engine, make_sessionmaker, session_scope  # noqa: E402
-from service.db.migrate import upgrade  # noqa: E402
-from service.db.models import Trial, TrialStatus  # noqa: E402
-from service.specs import SweepSpec, expand  # noqa: E402
+from service.store import queue, results  # noqa: E402
+from service.store.engine import make_engine, make_sessionmaker, session_scope  # noqa: E402
+from service.store.migrate import upgrade  # noqa: E402
+from service.store.models import Trial, TrialStatus  # noqa: E402
+from service.store.specs import SweepSpec, expand  # noqa: E402
 
 # 1,000 configurations x 100 seeds
 SPEC = SweepSpec(name="bench", env="cartpole", algorithm="double_ac", steps=10_000, seeds=100,

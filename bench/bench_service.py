@@ -17,7 +17,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastapi.testclient import TestClient  # noqa: E402
 
-from service.cli import embedded_service  # noqa: E402
+from service.cli.main import embedded_service  # noqa: E402
 from worker.dispatcher import start_ray  # noqa: E402
 
 TINY = {"name": "tiny", "env": "cartpole", "algorithm": "ac", "steps": 100, "seeds": 100,

@@ -51,7 +51,7 @@ def child(sweep: str, index: int, steps: int, out: Path) -> None:
     from numba.core.registry import CPUDispatcher
 
     import core
-    from service.specs import SweepSpec, expand
+    from service.store.specs import SweepSpec, expand
 
     spec = SweepSpec.model_validate_json((ROOT / "specs" / "thesis" / f"{sweep}.json").read_text())
     config = expand(spec, max_trials=10**9)[0][index]

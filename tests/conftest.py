@@ -8,8 +8,8 @@ import pytest
 import ray
 from sqlalchemy import text
 
-from service.db.engine import make_engine, make_sessionmaker
-from service.db.migrate import upgrade
+from service.store.engine import make_engine, make_sessionmaker
+from service.store.migrate import upgrade
 from tests.support import TABLES
 from worker.dispatcher import start_ray
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import httpx
 
-from service.cli import embedded_service
+from service.cli.main import embedded_service
 
 TABLES = "sweep_trial, sweep_config, trial, sweep, config"
 

@@ -11,13 +11,13 @@ ROOT = Path(__file__).resolve().parents[1]
 # module (or package) -> layer; the longest matching prefix decides
 LAYERS = {
     "core": "core",
-    "service.errors": "store", "service.settings": "store", "service.specs": "store", "service.db": "store",
-    "service.api": "api", "service.schemas": "api",
+    # the service package's base (its errors and settings) sits with the store, below everything else
+    "service": "store", "service.store": "store",
+    "service.api": "api",
     "worker": "worker",
-    "service.report": "analysis",
+    "service.analysis": "analysis",
     "service.client": "client",
-    "service.cli": "cli", "service.local": "cli",
-    "service": "store",  # the package's __init__
+    "service.cli": "cli",
 }
 MAY_IMPORT = {
     "core": {"core"},
@@ -75,5 +75,5 @@ def test_the_walk_sees_an_arrow_back(tmp_path):
     """The check itself: a store module importing the API is caught."""
     bad = tmp_path / "bad.py"
     bad.write_text("def f():\n    from service.api.app import create_app\n")
-    assert layer("service.db.bad") == "store" and "service.api.app" in imports(bad)
+    assert layer("service.store.bad") == "store" and "service.api.app" in imports(bad)
     assert "api" not in MAY_IMPORT["store"]

@@ -24,9 +24,9 @@ from ray.exceptions import RayTaskError
 from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
-from service.db import queue
-from service.db.engine import DATABASE_ERRORS, session_scope
-from service.db.models import SweepTrial
+from service.store import queue
+from service.store.engine import DATABASE_ERRORS, session_scope
+from service.store.models import SweepTrial
 from worker.tasks import run_trial_task
 
 log = logging.getLogger("mlsweep.dispatcher")

@@ -5,7 +5,7 @@ A configuration's hash now covers the version of core's results
 default ("argmax") is what every stored CATV trial ran.  The stored configurations
 get both and their hash is recomputed, so that a sweep submitted again still finds
 its finished trials.  The hash is written out here as it was at this revision
-(``service.specs.config_hash``), so that a later change there cannot change what
+(``service.store.specs.config_hash``), so that a later change there cannot change what
 this migration does.
 
 Revision ID: 0002

@@ -8,10 +8,10 @@ from fastapi import FastAPI
 from service.api.errors import install_handlers
 from service.api.guard import BodyGuard
 from service.api.routes import docs, health, sweeps
-from service.db.aggregates import AggregateCache
-from service.db.engine import Store
-from service.db.migrate import upgrade
 from service.settings import Settings, get_settings
+from service.store.aggregates import AggregateCache
+from service.store.engine import Store
+from service.store.migrate import upgrade
 
 
 def create_app(settings: Settings | None = None, on_start: Callable[[FastAPI], None] | None = None,

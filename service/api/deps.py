@@ -16,10 +16,10 @@ import anyio
 from fastapi import Depends, Path, Query, Request
 from sqlalchemy.orm import Session
 
-from service.db.aggregates import AggregateCache
-from service.db.engine import Store
 from service.errors import Unauthorized
 from service.settings import Settings
+from service.store.aggregates import AggregateCache
+from service.store.engine import Store
 
 MAX_ID = 2**62
 MAX_PAGE = 10_000

@@ -11,9 +11,9 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from service.db.engine import DATABASE_ERRORS
+from service.api.schemas import ErrorBody
 from service.errors import STATUS_ERRORS, ServiceError, Unavailable
-from service.schemas import ErrorBody
+from service.store.engine import DATABASE_ERRORS
 
 # what every route can answer: a bad token, a database that is away, a bug
 COMMON = (401, 500, 503)

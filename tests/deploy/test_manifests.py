@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from service.cli import build_parser
+from service.cli.main import build_parser
 
 DEPLOY = Path(__file__).resolve().parents[2] / "deploy"
 # what tests/deploy/test_cluster.py, tests/worker and tests/service run

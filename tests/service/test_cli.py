@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from service.cli import THESIS_SPECS, Progress, _interruptible, main, spec_files
+from service.cli.main import THESIS_SPECS, Progress, _interruptible, main, spec_files
 
 
 def counts(done: int, total: int = 4) -> dict[str, int]:
@@ -13,7 +13,7 @@ def counts(done: int, total: int = 4) -> dict[str, int]:
 
 def test_progress_in_a_log_is_one_line_per_change_at_most_every_interval(capsys, monkeypatch):
     clock = iter([0.0, 1.0, 2.0, 40.0, 41.0, 42.0])
-    monkeypatch.setattr("service.cli.time.monotonic", lambda: next(clock))
+    monkeypatch.setattr("service.cli.main.time.monotonic", lambda: next(clock))
     progress = Progress(every=30.0)  # capsys' stderr is not a terminal
     for done, finished in [(0, False), (1, False), (1, False), (2, False), (3, False), (4, True)]:
         progress.show(counts(done), finished)
@@ -48,7 +48,7 @@ def test_spec_folders_combine_and_an_id_in_two_must_be_the_same_spec(tmp_path, c
 def test_status_says_when_pending_trials_are_of_another_results_version(capsys, monkeypatch):
     sweep = {"id": 3, "name": "x", "status": "running",
              "progress": counts(1) | {"pending_other_version": 3}}
-    monkeypatch.setattr("service.cli.Client.sweep", lambda self, sweep_id: sweep)
+    monkeypatch.setattr("service.cli.main.Client.sweep", lambda self, sweep_id: sweep)
     assert main(["status", "3"]) == 0
     out = capsys.readouterr().out
     assert "1/4 (running 0, failed 0, 3 of another results version)" in out

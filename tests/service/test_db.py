@@ -14,11 +14,11 @@ from scipy import stats as sp
 from sqlalchemy import func, inspect, select, text
 
 import core
-from service.db import queue, results
-from service.db.engine import make_engine, make_sessionmaker, session_scope
-from service.db.migrate import downgrade, upgrade
-from service.db.models import Base, Trial, TrialStatus, utcnow
-from service.specs import SweepSpec, expand
+from service.store import queue, results
+from service.store.engine import make_engine, make_sessionmaker, session_scope
+from service.store.migrate import downgrade, upgrade
+from service.store.models import Base, Trial, TrialStatus, utcnow
+from service.store.specs import SweepSpec, expand
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 

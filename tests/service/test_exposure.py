@@ -9,7 +9,7 @@ import sys
 import httpx
 import pytest
 
-from service.cli import main
+from service.cli.main import main
 from tests.support import free_port
 
 TOKEN = "tok-7f3c9a1e5b"

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy import stats as sp
 
-from service.report import SweepData, algorithm_comparison, extra_measures
+from service.analysis.report import SweepData, algorithm_comparison, extra_measures
 
 
 def curve_of(rewards: np.ndarray, points: int) -> list[float]:

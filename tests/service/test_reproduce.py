@@ -14,7 +14,7 @@ import pytest
 from matplotlib import image
 from scipy import stats as sp
 
-from service.cli import main
+from service.cli.main import main
 
 pytestmark = pytest.mark.ray
 

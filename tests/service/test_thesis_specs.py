@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from service.specs import SweepSpec, expand
+from service.store.specs import SweepSpec, expand
 
 SPECS = Path(__file__).resolve().parents[2] / "specs" / "thesis"
 # id: (env, algorithm, configurations); all with 30 seeds
@@ -67,7 +67,7 @@ def test_a_variant_is_its_thesis_sweep_with_only_the_named_parameters_changed(sw
 
 
 def test_every_comparison_names_shipped_sweeps():
-    from service.report import load_comparisons
+    from service.analysis.report import load_comparisons
 
     comparisons = load_comparisons(SPECS.parent / "comparisons.yaml")
     shipped = {p.stem for p in SPECS.parent.glob("*/*.json")}

@@ -7,9 +7,9 @@ from datetime import timedelta
 import pytest
 from sqlalchemy import select
 
-from service.cli import embedded_service
-from service.db.engine import make_engine, make_sessionmaker, session_scope
-from service.db.models import Trial
+from service.cli.main import embedded_service
+from service.store.engine import make_engine, make_sessionmaker, session_scope
+from service.store.models import Trial
 from tests.support import wait_done, wait_until
 
 pytestmark = [pytest.mark.ray, pytest.mark.slow]

@@ -14,8 +14,8 @@ import pytest
 from sqlalchemy import text
 
 import core
-from service.cli import embedded_service
-from service.db.engine import make_engine
+from service.cli.main import embedded_service
+from service.store.engine import make_engine
 from tests.support import TABLES, wait_until
 
 pytestmark = [pytest.mark.ray, pytest.mark.slow]

@@ -8,7 +8,7 @@ import httpx
 import pytest
 from sqlalchemy import text
 
-from service.db.engine import make_engine
+from service.store.engine import make_engine
 from tests.support import TABLES, free_port, kill_group, start_service, wait_done, wait_for_line
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]

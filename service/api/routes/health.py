@@ -6,7 +6,7 @@ from sqlalchemy.orm import Session
 
 from service.api.deps import reading
 from service.api.errors import error_responses
-from service.schemas import Health
+from service.api.schemas import Health
 
 router = APIRouter(tags=["health"])
 

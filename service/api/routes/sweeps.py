@@ -23,12 +23,7 @@ from service.api.deps import (
     writing,
 )
 from service.api.errors import error_responses
-from service.db import pages, queue, results
-from service.db.aggregates import AggregateCache
-from service.db.engine import Store
-from service.db.models import Trial
-from service.db.pages import get_sweep
-from service.schemas import (
+from service.api.schemas import (
     Comparison,
     Created,
     Curves,
@@ -39,7 +34,12 @@ from service.schemas import (
     TrialList,
     TrialOut,
 )
-from service.specs import SweepSpec, expand
+from service.store import pages, queue, results
+from service.store.aggregates import AggregateCache
+from service.store.engine import Store
+from service.store.models import Trial
+from service.store.pages import get_sweep
+from service.store.specs import SweepSpec, expand
 
 router = APIRouter(tags=["sweeps"], dependencies=[ReadAuth])
 Alpha = Annotated[float, Query(gt=0, lt=1, description="significance level")]

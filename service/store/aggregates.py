@@ -14,7 +14,7 @@ from typing import Any
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
-from service.db.models import SweepTrial, Trial, TrialStatus
+from service.store.models import SweepTrial, Trial, TrialStatus
 
 
 def done_count(*, session: Session, sweep_id: int) -> int:

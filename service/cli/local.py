@@ -10,11 +10,11 @@ from collections.abc import Iterator
 from contextlib import closing, contextmanager
 from typing import Any
 
-from service.db import pages, queue, results
-from service.db.engine import Store, is_sqlite
-from service.db.migrate import upgrade
 from service.settings import Settings
-from service.specs import SweepSpec, expand
+from service.store import pages, queue, results
+from service.store.engine import Store, is_sqlite
+from service.store.migrate import upgrade
+from service.store.specs import SweepSpec, expand
 from worker.dispatcher import dispatching
 
 

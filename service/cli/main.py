@@ -21,7 +21,7 @@ if TYPE_CHECKING:  # imported where used: `mlsweep submit` should not load the w
     from fastapi import FastAPI
     from fastapi.testclient import TestClient
 
-    from service.local import LocalService
+    from service.cli.local import LocalService
     from service.settings import Settings
 
 Hook = Callable[["FastAPI"], None]
@@ -39,7 +39,7 @@ def dispatcher_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hoo
     """(on_start, on_stop) that run a dispatcher thread in the app's process (an embedded
     service in one process: `reproduce`, tests); it is the database's only dispatcher, so it
     takes back at once what a killed predecessor left running."""
-    from service.db.engine import Store, is_sqlite
+    from service.store.engine import Store, is_sqlite
     from worker.dispatcher import dispatching
 
     running = contextlib.ExitStack()
@@ -99,8 +99,8 @@ def cmd_worker(args: argparse.Namespace) -> int:
     import signal
     import threading
 
-    from service.db.engine import is_sqlite, make_engine, make_sessionmaker
-    from service.db.migrate import upgrade
+    from service.store.engine import is_sqlite, make_engine, make_sessionmaker
+    from service.store.migrate import upgrade
     from worker.dispatcher import Dispatcher, start_ray, stop_ray
 
     settings = _settings(args)
@@ -133,8 +133,8 @@ def cmd_migrate(args: argparse.Namespace) -> int:
     from sqlalchemy import text
     from sqlalchemy.exc import OperationalError
 
-    from service.db.engine import make_engine
-    from service.db.migrate import upgrade
+    from service.store.engine import make_engine
+    from service.store.migrate import upgrade
 
     settings = _settings(args)
     engine = make_engine(settings.db)
@@ -158,8 +158,9 @@ def cmd_migrate(args: argparse.Namespace) -> int:
 def specs_folder() -> Path:
     """The shipped specs: the top-level ``specs/`` of a checkout, or an installed wheel's copy
     (``service/spec_files``, pyproject.toml's package data)."""
-    installed = Path(__file__).resolve().parent / "spec_files"
-    return installed if installed.is_dir() else Path(__file__).resolve().parents[1] / "specs"
+    package = Path(__file__).resolve().parents[1]
+    installed = package / "spec_files"
+    return installed if installed.is_dir() else package.parent / "specs"
 
 
 THESIS_SPECS = specs_folder() / "thesis"
@@ -192,8 +193,8 @@ def spec_files(folders: list[Path]) -> dict[str, Path]:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
-    from service.local import LocalService, local_service
-    from service.report import fetch, load_comparisons, write_report
+    from service.analysis.report import fetch, load_comparisons, write_report
+    from service.cli.local import LocalService, local_service
 
     try:
         specs = spec_files([Path(d) for d in args.specs or [THESIS_SPECS]])
@@ -440,6 +441,3 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 1
 
-
-if __name__ == "__main__":
-    raise SystemExit(main())

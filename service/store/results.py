@@ -9,7 +9,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from core import stats
-from service.db.models import Config, SweepConfig, SweepTrial, Trial, TrialStatus
+from service.store.models import Config, SweepConfig, SweepTrial, Trial, TrialStatus
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ from core import stats  # noqa: E402
 
 class Source(Protocol):
     """Where a sweep's answers come from: a running service (``service.client.Client``) or
-    the store in this process (``service.local.LocalService``), in the API's shapes."""
+    the store in this process (``service.cli.local.LocalService``), in the API's shapes."""
 
     def sweep(self, sweep_id: int) -> dict[str, Any]: ...
     def results(self, sweep_id: int) -> list[dict[str, Any]]: ...

@@ -1,4 +1,4 @@
-"""Pydantic models of every HTTP response (requests: ``service.specs.SweepSpec``)."""
+"""Pydantic models of every HTTP response (requests: ``service.store.specs.SweepSpec``)."""
 
 from typing import Any, Literal
 

@@ -3,7 +3,7 @@ idempotently, lease expiry, cancellation.
 
 Every function takes the session (its transaction is the caller's) as a keyword.
 Claims lock rows with ``FOR UPDATE SKIP LOCKED`` on PostgreSQL; on SQLite every
-transaction is ``BEGIN IMMEDIATE`` (``service.db.engine``), so one writer at a time.
+transaction is ``BEGIN IMMEDIATE`` (``service.store.engine``), so one writer at a time.
 """
 
 from collections.abc import Sequence
@@ -17,9 +17,9 @@ from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.orm import Session, aliased
 
 from core.trial import RESULTS_VERSION, TrialResult
-from service.db.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
 from service.errors import NotFound
-from service.specs import ExpandedConfig
+from service.store.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
+from service.store.specs import ExpandedConfig
 
 CHUNK = 5000
 

@@ -1,7 +1,7 @@
 """Run the Alembic migrations from code (the service upgrades to head on start).
 
 The migration scripts are the top-level ``alembic/`` folder of a checkout; an installed
-wheel carries them as ``service/db/migrations`` (pyproject.toml's package data), beside
+wheel carries them as ``service/store/migrations`` (pyproject.toml's package data), beside
 this module.
 """
 

@@ -10,9 +10,9 @@ from typing import Any
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from service.db import queue
-from service.db.models import Config, Sweep, SweepConfig, SweepTrial, Trial
 from service.errors import NotFound
+from service.store import queue
+from service.store.models import Config, Sweep, SweepConfig, SweepTrial, Trial
 
 
 @dataclass(frozen=True)

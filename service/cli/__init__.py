@@ -1,0 +1,1 @@
+"""The command line: the one place that wires the store, the API, the worker and the analysis together."""

@@ -1,1 +1,0 @@
-"""The results database: models, engine and sessions, the trial queue, result queries."""

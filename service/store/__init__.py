@@ -1,0 +1,1 @@
+"""The results store: models, engine and sessions, the trial queue, result queries, spec expansion over plain data."""
