@@ -6,10 +6,12 @@ functions of every other core module.  With numba's own cache beside the sources
 an edit of ``core/traces.py`` alone -- or an upgrade that changes only it -- would
 go on running the old machine code: old results under a new ``RESULTS_VERSION``,
 or a crash when the arrays' layout has changed.  A folder named by a hash of all of
-core's sources is compiled afresh whenever any of them changes.
+core's sources -- and of the environment modules named in ``MLSWEEP_ENVIRONMENTS``,
+whose steps the loop inlines too -- is compiled afresh whenever any of them changes.
 """
 
 import hashlib
+import importlib.util
 import os
 import shutil
 from pathlib import Path
@@ -28,6 +30,21 @@ def sources_fingerprint(root: Path = CORE) -> str:
     return digest.hexdigest()[:16]
 
 
+def plugin_modules() -> list[str]:
+    """The environment modules outside core that ``MLSWEEP_ENVIRONMENTS`` names (core.envs imports them)."""
+    return [m.strip() for m in os.environ.get("MLSWEEP_ENVIRONMENTS", "").split(",") if m.strip()]
+
+
+def plugin_sources() -> list[Path]:
+    """The files of the modules of ``plugin_modules`` (found, not imported)."""
+    found = []
+    for name in plugin_modules():
+        spec = importlib.util.find_spec(name)
+        if spec is not None and spec.origin:
+            found.append(Path(spec.origin))
+    return found
+
+
 def cache_base() -> Path:
     """``NUMBA_CACHE_DIR`` if set, else the user's cache folder."""
     if os.environ.get("NUMBA_CACHE_DIR"):
@@ -38,7 +55,10 @@ def cache_base() -> Path:
 
 def use_versioned_cache() -> Path:
     """Point numba's cache at this version's folder; call before any function is decorated."""
-    folder = cache_base() / f"core-{sources_fingerprint()}"
+    fingerprint = sources_fingerprint()
+    for path in plugin_sources():
+        fingerprint = hashlib.sha256((fingerprint + path.read_text()).encode()).hexdigest()[:16]
+    folder = cache_base() / f"core-{fingerprint}"
     if not folder.exists():
         prune_versions(folder.parent, KEEP)
     numba.config.CACHE_DIR = str(folder)  # type: ignore[attr-defined]  # numba makes its settings at import

@@ -31,7 +31,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from core.compiled import compiled, inlined
-from core.params import tile_variables
+from core.params import feature_count, tile_variables
 
 
 class TileCoder(NamedTuple):
@@ -74,15 +74,10 @@ def make_tile_coder(env: str, resolved: Mapping[str, Any]) -> TileCoder:
     high = np.array([hi for _, hi, _ in variables])
     tiles = np.array([n for _, _, n in variables], dtype=np.int64)
     k = int(resolved["offsets"])
-    cells = tiles + 1
-    n_features = 1 + k * int(cells.sum())
-    for i in range(len(cells)):
-        for j in range(i + 1, len(cells)):
-            n_features += k * k * int(cells[i] * cells[j])
     weights = class_weights(
         len(variables), k, resolved["tile_weight_exponent"], resolved["normalize_features"]
     )
-    return TileCoder(low, high, (high - low) / tiles, tiles, k, n_features,
+    return TileCoder(low, high, (high - low) / tiles, tiles, k, feature_count(env, resolved),
                      class_sizes(len(variables), k), weights)
 
 

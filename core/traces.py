@@ -124,8 +124,9 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
 
 
 @compiled
-def committed_values(w, cw, sizes, idx, out):
+def committed_values(group, sizes, idx, out):
     """out[k] = w_k . x(s) over the committed weights."""
+    w, cw = group.w, group.cw
     for k in range(w.shape[1]):
         total = 0.0
         start = np.uint64(0)
@@ -157,9 +158,10 @@ def class_sum(w, k, features, start, end):
 
 
 @compiled
-def moved_committed_values(w, cw, ev_old, ev_new, start, n_singles, m, values, out):
+def moved_committed_values(group, history, start, n_singles, m, values, out):
     """out = committed values at the new state, from ``values`` at the old one, whose
     features differ by the logged run of m changes from ``start`` (w unchanged)."""
+    w, cw, ev_old, ev_new = group.w, group.cw, history.ev_old, history.ev_new
     # runs as views from 0: numba tests a signed index for Python's a[-1], not one from range(n)
     singles_old, singles_new = ev_old[start:start + n_singles], ev_new[start:start + n_singles]
     pairs_old, pairs_new = ev_old[start + n_singles:start + m], ev_new[start + n_singles:start + m]
@@ -186,9 +188,10 @@ def ring_runs(first, last, ring):
 
 
 @compiled
-def add_pending(ring_g, ring_c, overlap, first, last, out):
-    """out[k] += sum_{j=first..last} c_jk g_jk x(s_j).x(s): the uncommitted vectors' share."""
-    first = max(first, 0)
+def add_pending(group, last, out):
+    """out[k] += sum_j c_jk g_jk x(s_j).x(s) over the uncommitted vectors j up to ``last``."""
+    ring_g, ring_c, overlap = group.ring_g, group.ring_c, group.overlap
+    first = max(group.done[0] + 1, 0)
     if last < first:
         return
     a, a_end, b_end = ring_runs(first, last, ring_g.shape[1])
@@ -208,8 +211,9 @@ def pending_sum(g, c, overlap, total):
 
 
 @compiled
-def refresh_overlaps(cw2, count, overlap):
+def refresh_overlaps(group, history):
     """overlap[k, j] = x(s_j).x(s) = sum over classes of weight^2 x matching tilings."""
+    cw2, overlap, count = group.cw2, group.overlap, history.matches
     bias, singles, pairs = count[0], count[1], count[2]
     for k in range(cw2.shape[0]):
         w_bias, w_single, w_pair = cw2[k, 0], cw2[k, 1], cw2[k, 2]
@@ -219,8 +223,7 @@ def refresh_overlaps(cw2, count, overlap):
 
 
 @compiled
-def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old, ev_new, ev_start, ev_n, ev_singles,
-            ev_next, t, idx, m):
+def move_to(history, t, idx, m):
     """Store the state of step t+1 (active features ``idx``, reached by changing the m
     positions ``changed[:m]``, ascending, from the features ``old[:m]``), log its tile
     changes and make every stored state's match counts refer to it.
@@ -229,6 +232,10 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old
     sum_{i<j} m_i m_j over the per-variable counts m_i: only the changed single
     positions are looked up in the stored states, not the many pairs they drag along.
     Returns where the run of changes starts in the log and how many are at singles."""
+    ring_idx, ring_single, count, var_count, sizes = (history.ring_idx, history.ring_single, history.matches,
+                                                      history.var_count, history.sizes)
+    changed, old, ev_old, ev_new = history.changed, history.old, history.ev_old, history.ev_new
+    ev_start, ev_n, ev_singles, ev_next = history.ev_start, history.ev_n, history.ev_singles, history.ev_next
     ring = ring_idx.shape[0]
     slot_t = t % ring
     start = ev_next[0]
@@ -277,6 +284,13 @@ def move_to(ring_idx, ring_single, count, var_count, sizes, changed, old, ev_old
     return start, n_singles
 
 
+@compiled
+def start_history(history, idx):
+    """The first state (active features ``idx``) as the history's column 0, matching itself."""
+    store_state(history.ring_idx, history.ring_single, history.sizes, 0, idx)
+    start_column(history.matches, history.var_count, history.sizes, 0)
+
+
 @inlined
 def store_state(ring_idx, ring_single, sizes, slot, idx):
     """Keep the active features ``idx`` as the stored state of column ``slot``."""
@@ -297,9 +311,10 @@ def start_column(count, var_count, sizes, slot):
 
 
 @compiled
-def step_group(ring_g, ring_c, pw, t, g, step):
+def step_group(group, t, g, step):
     """Push v_t = g_k x(s_t) (its features are the history's column t) and apply
     w_k += step_k z_t, by adding step_k lambda^(t-j) to the c of each vector j in the trace."""
+    ring_g, ring_c, pw = group.ring_g, group.ring_c, group.pw
     ring = ring_g.shape[1]
     length = pw.shape[0]
     slot = t % ring
@@ -321,11 +336,15 @@ def add_decayed(c, decay, step):
 
 
 @compiled
-def commit_group(w, cw, sizes, ring_g, ring_c, done, ring_idx, ev_old, ev_new, ev_start, ev_n, ev_singles, upto):
-    """Write the vectors done[0]+1 .. upto (their L steps over) into w, by telescoping.
+def commit_group(group, history, t):
+    """Write the vectors done[0]+1 .. t-L+1 (their L steps over) into w, by telescoping.
 
     Each learner's additions come in the order of the logged changes; learners write
     disjoint entries, so each learner's are written on their own."""
+    w, cw, ring_g, ring_c, done = group.w, group.cw, group.ring_g, group.ring_c, group.done
+    sizes, ring_idx, ev_old, ev_new = history.sizes, history.ring_idx, history.ev_old, history.ev_new
+    ev_start, ev_n, ev_singles = history.ev_start, history.ev_n, history.ev_singles
+    upto = t - group.pw.shape[0] + 1
     # no early return when upto < first (nothing is pushed then): with one, numba counts
     # every array argument, on each call, by atomic operations
     first = done[0] + 1

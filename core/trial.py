@@ -7,10 +7,10 @@ from typing import Any
 
 import numpy as np
 
-from core.agents import CATV, DOUBLE_AC, run_agent
-from core.envs import ENV_CODES
+from core.agents import Agent, run_agent
+from core.envs import environment
 from core.errors import ParameterError
-from core.params import env_params, resolve_params
+from core.params import resolve_params
 from core.policy import initial_sigma_preference
 from core.tiles import TileCoder, make_tile_coder
 from core.traces import Group, History, make_group, make_history, trace_length
@@ -46,7 +46,7 @@ def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tu
     double = algorithm == "double_ac"
     cw = coder.class_weights
     type_cw = np.ones(3) if r.get("type_features") == "binary" else cw
-    critic_cw = [cw] * n + ([type_cw] if double else [])
+    critic_cw = [cw] * n + ([type_cw] if double and not r["shared_critic"] else [])
     actor_cw = [cw] * (2 * n) + ([type_cw] * n if double else [])
     # every state's mean is the middle of its type's interval and its sigma W/8:
     # a constant per feature, as the active weights sum to the same for every state
@@ -64,6 +64,17 @@ def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tu
     actors = make_group(coder.n_features, np.array(actor_cw), r["lambda_theta"], thr, ring,
                         actor_init)
     return history, critics, actors
+
+
+def agent_settings(algorithm: str, r: Mapping[str, Any]) -> Agent:
+    """The loop's view of an algorithm and its resolved parameters."""
+    return Agent(double=algorithm == "double_ac", n_types=int(r["n_types"]), truncated=bool(r["truncated"]),
+                 reset_zero=r["reset_value"] == "zero", variance_scaling=r["actor_step_scaling"] == "variance",
+                 alpha_theta=float(r["alpha_theta"]), alpha_w=float(r["alpha_w"]),
+                 alpha_theta_hat=float(r.get("alpha_theta_hat", 0.0)), alpha_w_hat=float(r.get("alpha_w_hat", 0.0)),
+                 alpha_r=float(r["alpha_r"]), epsilon=float(r.get("epsilon", 0.0)),
+                 greedy_first=r.get("greedy_type") == "first", chosen_target=r.get("type_target") == "chosen",
+                 shared_critic=bool(r.get("shared_critic", False)))
 
 
 def run_trial(
@@ -99,18 +110,9 @@ def run_trial_recorded(
     coder = make_tile_coder(env, r)
     history, critics, actors = build_learners(algorithm, r, coder)
     agent_rng, env_rng = trial_streams(seed)
-    alphas = np.array([r["alpha_theta"], r["alpha_w"], r.get("alpha_theta_hat", 0.0),
-                       r.get("alpha_w_hat", 0.0), r["alpha_r"]])
     actions = np.zeros((steps if record else 0, 2))
     start = time.perf_counter()
-    total, events, curve = run_agent(
-        ENV_CODES[env], np.array(env_params(env, r), dtype=np.float64),
-        DOUBLE_AC if algorithm == "double_ac" else CATV, r["n_types"], r["truncated"],
-        r["reset_value"] == "zero", r["actor_step_scaling"] == "variance",
-        alphas, float(r.get("epsilon", 0.0)), r.get("greedy_type") == "first",
-        coder.low, coder.high, coder.width, coder.tiles, coder.offsets,
-        *history, *critics, *actors,
-        steps, curve_points, agent_rng, env_rng, actions,
-    )
+    total, events, curve = run_agent(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
+                                     history, critics, actors, steps, curve_points, agent_rng, env_rng, actions)
     seconds = time.perf_counter() - start
     return TrialResult(float(total), int(events), curve, steps, seconds), actions

@@ -17,7 +17,9 @@ Source: gymnasium/envs/classic_control/cartpole.py.
 import math
 from typing import NamedTuple
 
+from core.checks import non_negative, positive
 from core.compiled import compiled
+from core.envs.environment import Environment, TileVariable
 
 
 class CartPoleParams(NamedTuple):
@@ -32,14 +34,12 @@ class CartPoleParams(NamedTuple):
     start_noise: float = 0.05
 
 
-STATE_NAMES = ("x", "x_dot", "theta", "theta_dot")
-
-
 @compiled
 def cartpole_step(state, action, p):
     """One Euler step of ``state``, in place (a trial allocates nothing per step); returns
-    (reward, terminal)."""
-    gravity, masscart, masspole, length, tau, force_mag = p[0], p[1], p[2], p[3], p[4], p[5]
+    (reward, terminal, event): a failure is all three."""
+    gravity, masscart, masspole, length = p.gravity, p.masscart, p.masspole, p.length
+    tau, force_mag = p.tau, p.force_mag
     total_mass = masspole + masscart
     polemass_length = masspole * length
     force = force_mag * min(max(action, -1.0), 1.0)
@@ -57,13 +57,39 @@ def cartpole_step(state, action, p):
     state[2] = theta
     state[3] = theta_dot + tau * thetaacc
     # on locals: an array read in the short-circuit test would make numba count references
-    limit_x, limit_theta = p[6], p[7]
+    limit_x, limit_theta = p.failure_position, p.failure_angle
     terminal = x < -limit_x or x > limit_x or theta < -limit_theta or theta > limit_theta
-    return (-1.0 if terminal else 0.0), terminal
+    return (-1.0 if terminal else 0.0), terminal, terminal
 
 
 @compiled
 def cartpole_reset(rng, p, state):
     """Write a start state into ``state``: every variable uniform in [-start_noise, start_noise] (4 draws)."""
     for i in range(4):
-        state[i] = -p[8] + 2.0 * p[8] * rng.random()
+        state[i] = -p.start_noise + 2.0 * p.start_noise * rng.random()
+
+
+ENVIRONMENT = Environment(
+    name="cartpole",
+    doc="balance a pole on a cart; failing (the cart off the track or the pole past 12 degrees) costs -1",
+    constants=CartPoleParams,
+    checks={
+        "gravity": (non_negative, "gravity (m/s^2)"),
+        "masscart": (positive, "mass of the cart (kg)"),
+        "masspole": (positive, "mass of the pole (kg)"),
+        "length": (positive, "half the pole's length (m)"),
+        "tau": (positive, "seconds per step (Euler integration)"),
+        "force_mag": (positive, "force of the action 1 (N); Gymnasium's is 10"),
+        "failure_position": (positive, "|x| beyond which the cart has failed (m)"),
+        "failure_angle": (positive, "|theta| beyond which the pole has failed (rad)"),
+        "start_noise": (positive, "start states uniform in [-start_noise, start_noise] per variable"),
+    },
+    variables=(TileVariable("x", -4.8, 4.8, 10), TileVariable("x_dot", -4.0, 4.0, 20),
+               TileVariable("theta", -0.419, 0.419, 10), TileVariable("theta_dot", -2.75, 2.75, 20)),
+    offsets=10,
+    step=cartpole_step,
+    reset=cartpole_reset,
+    events="failures (lower is better)",
+    action="force = force_mag * clip(a, -1, 1) on the cart",
+    type_split="push left or push right",
+)

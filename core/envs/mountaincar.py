@@ -14,9 +14,13 @@ Source: gymnasium/envs/classic_control/continuous_mountain_car.py.
 """
 
 import math
-from typing import NamedTuple
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
+from core.checks import finite, non_negative, positive
 from core.compiled import compiled
+from core.envs.environment import Environment, TileVariable
+from core.errors import ParameterError
 
 
 class MountainCarParams(NamedTuple):
@@ -31,13 +35,12 @@ class MountainCarParams(NamedTuple):
     start_high: float = -0.4
 
 
-STATE_NAMES = ("position", "velocity")
-
-
 @compiled
 def mountaincar_step(state, action, p):
-    """One step of ``state``, in place (a trial allocates nothing per step); returns (reward, terminal)."""
-    power, gravity, max_speed, min_position, max_position = p[0], p[1], p[2], p[3], p[4]
+    """One step of ``state``, in place (a trial allocates nothing per step); returns
+    (reward, terminal, event): reaching the goal is all three."""
+    power, gravity, max_speed, min_position, max_position = p.power, p.gravity, p.max_speed, p.min_position, \
+        p.max_position
     position, velocity = state[0], state[1]
     force = min(max(action, -1.0), 1.0)
     velocity += force * power - gravity * math.cos(3 * position)
@@ -54,12 +57,45 @@ def mountaincar_step(state, action, p):
         velocity = 0.0
     state[0] = position
     state[1] = velocity
-    terminal = position >= p[5] and velocity >= p[6]
-    return (0.0 if terminal else -1.0), terminal
+    terminal = position >= p.goal_position and velocity >= p.goal_velocity
+    return (0.0 if terminal else -1.0), terminal, terminal
 
 
 @compiled
 def mountaincar_reset(rng, p, state):
     """Write a start state into ``state``: position uniform in [start_low, start_high], velocity 0 (1 draw)."""
-    state[0] = p[7] + (p[8] - p[7]) * rng.random()
+    state[0] = p.start_low + (p.start_high - p.start_low) * rng.random()
     state[1] = 0.0
+
+
+def _relations(r: Mapping[str, Any]) -> None:
+    if not r["min_position"] < r["max_position"]:
+        raise ParameterError("max_position", "must be greater than min_position", relation=True)
+    if not r["start_low"] <= r["start_high"]:
+        raise ParameterError("start_high", "must be at least start_low", relation=True)
+
+
+ENVIRONMENT = Environment(
+    name="mountaincar",
+    doc="drive an underpowered car up a hill; -1 every step until the goal",
+    constants=MountainCarParams,
+    checks={
+        "power": (positive, "acceleration of the action 1"),
+        "gravity": (non_negative, "the hill's pull: gravity * cos(3 p) per step"),
+        "max_speed": (positive, "|v| is clipped to this"),
+        "min_position": (finite, "left wall"),
+        "max_position": (finite, "right end of the track"),
+        "goal_position": (finite, "the goal: p at least this"),
+        "goal_velocity": (finite, "the goal: v at least this"),
+        "start_low": (finite, "start positions uniform from this"),
+        "start_high": (finite, "start positions uniform up to this"),
+    },
+    variables=(TileVariable("position", -1.2, 0.6, 10), TileVariable("velocity", -0.07, 0.07, 10)),
+    offsets=16,
+    step=mountaincar_step,
+    reset=mountaincar_reset,
+    events="goals reached (higher is better)",
+    action="acceleration = power * clip(a, -1, 1)",
+    type_split="accelerate left or accelerate right",
+    relations=_relations,
+)

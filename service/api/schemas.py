@@ -132,3 +132,40 @@ class Curves(BaseModel):
 class Health(BaseModel):
     status: Literal["ok"]
     database: str
+
+
+class ParameterOut(BaseModel):
+    """A parameter a spec may name: its type, default, allowed values and meaning."""
+
+    name: str
+    type: Literal["number", "integer", "boolean", "string"]
+    default: float | int | bool | str
+    meaning: str
+    minimum: float | None = Field(None, description="the lowest allowed value (numbers)")
+    maximum: float | None = Field(None, description="the highest allowed value (numbers)")
+    exclusive_minimum: bool = Field(False, description="the minimum itself is not allowed")
+    exclusive_maximum: bool = Field(False, description="the maximum itself is not allowed")
+    choices: list[str] | None = Field(None, description="the allowed values (strings)")
+
+
+class TileVariableOut(BaseModel):
+    name: str
+    low: float
+    high: float
+    tiles: int
+
+
+class EnvironmentOut(BaseModel):
+    name: str
+    doc: str
+    events: str = Field(description="what a trial's events count")
+    action: str = Field(description="how the action in [-1, 1] acts")
+    type_split: str = Field(description="the natural split of the action space into action types")
+    variables: list[TileVariableOut] = Field(description="the tiled state variables and their default tiles")
+    offsets: int
+    algorithms: dict[str, list[ParameterOut]] = Field(
+        description="per algorithm, every parameter a spec for this environment may name")
+
+
+class Environments(BaseModel):
+    envs: list[EnvironmentOut]

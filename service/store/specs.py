@@ -14,7 +14,8 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, Strict, WithJsonSchema
 
-from core.params import ALGORITHMS, ENVS, ParameterError, check_env_algorithm, parameter_table, resolve_params
+from core.envs import ENVIRONMENTS
+from core.params import ALGORITHMS, ParameterError, check_env_algorithm, parameter_table, resolve_params
 from core.trial import MAX_CURVE_POINTS, MAX_STEPS, RESULTS_VERSION
 from service.errors import SpecError
 
@@ -67,7 +68,7 @@ def _parameter_variants(schema: dict[str, Any]) -> None:
     """The spec's schema says, for each environment and algorithm, which parameters
     ``params`` and ``grid`` may name and which values each takes (from ``core.params``)."""
     variants = []
-    for env in ENVS:
+    for env in ENVIRONMENTS:
         for algorithm in ALGORITHMS:
             table = {name: p.json_schema() for name, p in parameter_table(env, algorithm).items()}
             axes = {name: {"type": "array", "items": s, "minItems": 1, "uniqueItems": True}
@@ -78,7 +79,7 @@ def _parameter_variants(schema: dict[str, Any]) -> None:
                 "grid": {"type": "object", "properties": axes, "additionalProperties": False}}})
     schema["anyOf"] = variants
     schema["examples"] = [EXAMPLE]
-    schema["properties"]["env"]["enum"] = list(ENVS)
+    schema["properties"]["env"]["enum"] = list(ENVIRONMENTS)
     schema["properties"]["algorithm"]["enum"] = list(ALGORITHMS)
 
 

@@ -18,16 +18,20 @@ PER_STEP = {
     "core.tiles": ["tile_cells", "changed_positions"],
     "core.traces": ["add_pending", "refresh_overlaps", "move_to", "moved_committed_values", "step_group",
                     "commit_group", "committed_values"],
-    "core.agents": ["open_uniform", "env_reset", "softmax", "choose_softmax_type"],
+    "core.agents": ["open_uniform", "softmax", "choose_softmax_type"],
     "core.envs.cartpole": ["cartpole_step", "cartpole_reset"],
     "core.envs.mountaincar": ["mountaincar_step", "mountaincar_reset"],
+    "core.envs.pendulum": ["pendulum_step", "pendulum_reset", "pendulum_observe", "angle_normalize"],
+    "core.envs.acrobot": ["acrobot_step", "acrobot_reset"],
 }
 
 COUNT = """
 import importlib, json, re, sys
 import core
-for env, algorithm in (("cartpole", "double_ac"), ("mountaincar", "catv")):
-    core.run_trial(env, algorithm, {}, 50, 0, 1)
+for env, algorithm, params in (("cartpole", "double_ac", {}), ("mountaincar", "catv", {}),
+                               ("pendulum", "catv", {"type_target": "chosen"}),
+                               ("acrobot", "double_ac", {"shared_critic": True})):
+    core.run_trial(env, algorithm, params, 50, 0, 1)
 found = {}
 for module, names in json.loads(sys.argv[1]).items():
     for name in names:

@@ -62,15 +62,71 @@ def test_mountaincar_matches_gymnasium():
     assert wall > 100 and terminals > 100
 
 
+def test_pendulum_matches_gymnasium():
+    rng = np.random.default_rng(5)
+    gym_env = gym.make("Pendulum-v1").unwrapped
+    gym_env.reset(seed=0)
+    upright = clipped = 0
+    for n in range(N_PAIRS):
+        # unwrapped angles several turns out, speeds at and beyond the clip
+        state = rng.uniform([-4 * np.pi, -9.0], [4 * np.pi, 9.0])
+        if n % 5 == 0:  # near upright
+            state[0] = 2 * np.pi * rng.integers(-2, 3) + rng.uniform(-0.2, 0.2)
+        action = rng.uniform(-1.5, 1.5)  # a third of them out of [-1, 1]
+        gym_env.state = state.copy()
+        _, gym_reward, gym_terminal, _, _ = gym_env.step(np.array([2.0 * np.clip(action, -1.0, 1.0)]))
+        ours, reward, terminal = envs.step("pendulum", state, action)
+        assert np.max(np.abs(ours - gym_env.state)) <= 1e-12
+        assert abs(reward - gym_reward) <= 1e-12 and terminal == gym_terminal is False
+        _, _, event = envs.environment("pendulum").step(state.copy(), action, envs.constants_of("pendulum"))
+        wrapped = (gym_env.state[0] + np.pi) % (2 * np.pi) - np.pi
+        assert event == (abs(wrapped) < 0.1)
+        upright += event
+        clipped += abs(ours[1]) == 8.0
+    assert upright > 100 and clipped > 100
+
+
+def test_pendulum_tiles_see_the_angle_wrapped():
+    e, p = envs.environment("pendulum"), envs.constants_of("pendulum")
+    out = np.empty(2)
+    for theta in (-7.0, -3.5, -0.1, 0.0, 3.0, 3.2, 6.4, 13.0):
+        e.observe(np.array([theta, 1.5]), p, out)
+        assert out[0] == pytest.approx((theta + np.pi) % (2 * np.pi) - np.pi, abs=1e-15) and out[1] == 1.5
+        assert -np.pi <= out[0] < np.pi
+
+
+@pytest.mark.parametrize("torque_mag", [1.0, 3.0])
+def test_acrobot_matches_gymnasium(torque_mag):
+    rng = np.random.default_rng(6)
+    gym_env = gym.make("Acrobot-v1").unwrapped
+    gym_env.reset(seed=0)
+    terminals = bounded = 0
+    for _ in range(N_PAIRS):
+        state = rng.uniform([-np.pi, -np.pi, -4.5 * np.pi, -9.5 * np.pi], [np.pi, np.pi, 4.5 * np.pi, 9.5 * np.pi])
+        action = rng.uniform(-1.5, 1.5)
+        gym_env.state = state.copy()
+        # Gymnasium's torque is AVAIL_TORQUE[action]: one torque, ours
+        gym_env.AVAIL_TORQUE = [torque_mag * float(np.clip(action, -1.0, 1.0))]
+        _, gym_reward, gym_terminal, _, _ = gym_env.step(0)
+        ours, reward, terminal = envs.step("acrobot", state, action, {"torque_mag": torque_mag})
+        assert np.max(np.abs(ours - gym_env.state)) <= 1e-12
+        assert terminal == gym_terminal and reward == gym_reward == (0.0 if terminal else -1.0)
+        terminals += terminal
+        bounded += abs(ours[2]) == 4 * np.pi or abs(ours[3]) == 9 * np.pi
+    assert 0.02 * N_PAIRS < terminals < 0.98 * N_PAIRS and bounded > 100
+
+
 def test_step_refuses_unknown_env_parameter():
     with pytest.raises(ValueError, match="force"):
         envs.step("mountaincar", np.zeros(2), 0.0, {"force_mag": 1.0})
     with pytest.raises(ValueError, match="env"):
-        envs.step("pendulum", np.zeros(2), 0.0)
+        envs.step("nowhere", np.zeros(2), 0.0)
 
 
 @pytest.mark.parametrize(("env", "n_active", "n_features"), [("cartpole", 641, 149_241),
-                                                              ("mountaincar", 289, 31_329)])
+                                                              ("mountaincar", 289, 31_329),
+                                                              ("pendulum", 289, 31_329),
+                                                              ("acrobot", 641, 73_041)])
 def test_tile_counts(env, n_active, n_features):
     coder = make_tile_coder(env, resolve_params(env, "catv"))
     assert coder.n_active == n_active
@@ -90,7 +146,7 @@ def test_binary_features_when_not_normalised():
     assert np.all(make_tile_coder("cartpole", r).weights == 1.0)
 
 
-@pytest.mark.parametrize("env", ["cartpole", "mountaincar"])
+@pytest.mark.parametrize("env", ["cartpole", "mountaincar", "pendulum", "acrobot"])
 @pytest.mark.parametrize("overrides", [{}, {"offsets": 3, "tile_weight_exponent": 1.0}])
 def test_tile_indices_equal_plain_python(env, overrides):
     r = resolve_params(env, "ac", overrides)

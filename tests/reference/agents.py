@@ -12,8 +12,8 @@ import math
 import numpy as np
 from scipy import special, stats
 
-from core import envs
-from core.params import env_params, resolve_params
+from core.envs import environment
+from core.params import resolve_params
 from core.tiles import make_tile_coder, tile_indices
 from core.traces import trace_length
 from core.trial import trial_streams
@@ -64,7 +64,8 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
     r = resolve_params(env, algorithm, params)
     coder = make_tile_coder(env, r)
     agent_rng, env_rng = trial_streams(seed)
-    env_p = np.array(env_params(env, r), dtype=np.float64)
+    e = environment(env)
+    env_p = e.make_constants(r)
     n = r["n_types"]
     width = 2.0 / n
     lows = [-1.0 + i * width for i in range(n)]
@@ -84,12 +85,28 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
     theta_hat = [Learner(nf, 0.0, lt, thr, type_fw) for _ in range(n)]
 
     def features(state):
+        observed = state
+        if e.observe is not None:  # the tiled variables are not the state itself
+            observed = np.empty(len(state))
+            e.observe(state, env_p, observed)
         idx = np.empty(coder.n_active, dtype=np.int32)
-        tile_indices(state, coder.low, coder.high, coder.width, coder.tiles, coder.offsets, idx)
+        tile_indices(observed, coder.low, coder.high, coder.width, coder.tiles, coder.offsets, idx)
         return idx
 
+    def epsilon_greedy(values):
+        """Algorithm 2's choice, ties broken uniformly at random (or the first, as the thesis' code)."""
+        if agent_rng.random() < r["epsilon"]:
+            return min(int(agent_rng.random() * n), n - 1)
+        if r.get("greedy_type") == "first":
+            return 0
+        ties = [i for i in range(n) if values[i] == max(values)]
+        return ties[min(int(agent_rng.random() * len(ties)), len(ties) - 1)] if len(ties) > 1 else ties[0]
+
+    shared = bool(r.get("shared_critic"))
+    chosen_target = r.get("type_target") == "chosen"
     state = np.empty(len(coder.low))
-    envs.RESETS[env](env_rng, env_p, state)
+    e.reset(env_rng, env_p, state)
+    D_next = None
     r_bar = total = 0.0
     events = 0
     rewards = np.zeros(steps)
@@ -105,16 +122,10 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
             D = 0
             if n > 1:
                 D = int(np.searchsorted(np.cumsum(probs)[:-1], agent_rng.random(), side="right"))
+        elif D_next is not None:  # SARSA over types: chosen at the end of the last step
+            D = D_next
         else:
-            D = 0
-            if n > 1:
-                if agent_rng.random() < r["epsilon"]:
-                    D = min(int(agent_rng.random() * n), n - 1)
-                elif r.get("greedy_type") == "first":
-                    D = 0
-                else:
-                    ties = [i for i in range(n) if values[i] == max(values)]
-                    D = ties[min(int(agent_rng.random() * len(ties)), len(ties) - 1)] if len(ties) > 1 else ties[0]
+            D = epsilon_greedy(values) if n > 1 else 0
         # every type's Gaussian at s
         sigma = [sigma_min + (sigma_max - sigma_min) * (1 + math.tanh(s.value(x) / 2)) / 2 for s in sig_w]
         mu_c = [min(max(m.value(x), lo - 3 * sg), lo + width + 3 * sg)
@@ -131,18 +142,25 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
         record[t] = D, action
 
         nxt = state.copy()
-        reward, terminal = envs.STEPS[env](nxt, action, env_p)
+        reward, terminal, event = e.step(nxt, action, env_p)
+        events += bool(event)
         if terminal:
-            events += 1
-            envs.RESETS[env](env_rng, env_p, nxt)
+            e.reset(env_rng, env_p, nxt)
         x2 = features(nxt)
         bootstrap = not (terminal and r["reset_value"] == "zero")
+        if chosen_target and n > 1:  # the next step's type, by the values before this step's update
+            D_next = epsilon_greedy([c.value(x2) for c in critic])
         values2 = [c.value(x2) if bootstrap else 0.0 for c in critic]
 
         if double:
             delta = reward - r_bar + values2[D] - values[D]  # Algorithm 1 line 15
-            v_hat2 = w_hat.value(x2) if bootstrap else 0.0
-            delta_hat = reward - r_bar + v_hat2 - w_hat.value(x)  # line 14
+            if shared:  # one critic for both levels
+                delta_hat = delta
+            else:
+                v_hat2 = w_hat.value(x2) if bootstrap else 0.0
+                delta_hat = reward - r_bar + v_hat2 - w_hat.value(x)  # line 14
+        elif chosen_target:
+            delta = reward - r_bar + values2[D_next if n > 1 else 0] - values[D]
         else:
             greedy_next = values2[0] if r.get("greedy_type") == "first" else max(values2)
             delta = reward - r_bar + greedy_next - values[D]  # Algorithm 2 line 12
@@ -179,8 +197,9 @@ def reference_trial(env, algorithm, params, steps, seed, curve_points=10, learne
             mu_w[i].trace.add_to(mu_w[i].w, step * delta)
             sig_w[i].trace.add_to(sig_w[i].w, step * delta)
         if double:  # Algorithm 1 lines 22-23 and 27-28, with delta_hat
-            w_hat.trace.push(x, type_fw)
-            w_hat.trace.add_to(w_hat.w, r["alpha_w_hat"] * delta_hat)
+            if not shared:
+                w_hat.trace.push(x, type_fw)
+                w_hat.trace.add_to(w_hat.w, r["alpha_w_hat"] * delta_hat)
             for d in range(n):
                 theta_hat[d].trace.push(x, ((d == D) - probs[d]) * type_fw)
                 theta_hat[d].trace.add_to(theta_hat[d].w, r["alpha_theta_hat"] * delta_hat)

@@ -26,7 +26,7 @@ def spec(**changes):
 
 
 BAD_SPECS = [
-    (spec(env="pendulum"), "env"),
+    (spec(env="nowhere"), "env"),
     (spec(algorithm="sarsa"), "algorithm"),
     (spec(params={"alpha_thta": 0.1}), "alpha_thta"),
     (spec(params={"epsilon": 0.1}), "epsilon"),  # catv's parameter on double_ac

@@ -77,7 +77,7 @@ def test_migration_0002_keeps_the_stored_trials_of_revision_0001_reusable(own_db
     downgrade(db_url, "0001")
 
     def hash_of_revision_0001(c):
-        old = {k: v for k, v in c["params"].items() if k != "greedy_type"}
+        old = {k: v for k, v in c["params"].items() if k not in ("greedy_type", "type_target", "shared_critic")}
         fields = {"env": c["env"], "algorithm": c["algorithm"], "params": old, "steps": c["steps"],
                   "curve_points": c["curve_points"]}
         return hashlib.sha256(json.dumps(fields, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
@@ -97,6 +97,32 @@ def test_migration_0002_keeps_the_stored_trials_of_revision_0001_reusable(own_db
     assert run_all(sessions) == []
     with session_scope(sessions) as session:
         assert queue.progress(session=session, sweep_id=again) == queue.progress(session=session, sweep_id=first)
+    engine.dispose()
+
+
+def test_migration_0003_keeps_the_stored_trials_of_revision_0002_reusable(own_db_url):
+    """CATV and double_ac trials stored before the type choosers (type_target, shared_critic)
+    are found again by the same sweeps after the migration, and a downgrade refuses
+    configurations that revision 0002 cannot hold."""
+    db_url, engine = own_db_url, make_engine(own_db_url)
+    sessions = make_sessionmaker(engine)
+    specs = [{"grid": {"epsilon": [0.0, 0.1]}}, {"algorithm": "double_ac", "grid": {"alpha_w": [0.01, 0.1]}}]
+    firsts = [submit(sessions, seeds=2, **s) for s in specs]
+    assert len(run_all(sessions)) == 8
+    downgrade(db_url, "0002")
+    with engine.connect() as conn:
+        rows = conn.execute(text("SELECT params FROM config"))
+        stored = [json.loads(p) if isinstance(p, str) else p for (p,) in rows]
+    assert stored and not any({"type_target", "shared_critic"} & set(p) for p in stored)
+    upgrade(db_url)
+    agains = [submit(sessions, seeds=2, **s) for s in specs]
+    assert run_all(sessions) == []
+    with session_scope(sessions) as session:
+        for first, again in zip(firsts, agains, strict=True):
+            assert queue.progress(session=session, sweep_id=again) == queue.progress(session=session, sweep_id=first)
+    submit(sessions, seeds=1, grid={"type_target": ["chosen"]})
+    with pytest.raises(RuntimeError, match="cannot downgrade: 1 configurations with a type chooser"):
+        downgrade(db_url, "0002")
     engine.dispose()
 
 
