@@ -31,12 +31,14 @@ from tests.reference.agents import reference_trial  # noqa: E402
 THESIS_US = {("cartpole", "ac"): 23.0, ("cartpole", "catv"): 62.0, ("cartpole", "double_ac"): 1250.0,
              ("mountaincar", "ac"): 5.9, ("mountaincar", "catv"): 16.9}
 GOALS = {("mountaincar", "catv"): 400_000, ("mountaincar", "ac"): 600_000, ("cartpole", "catv"): 150_000,
-         ("cartpole", "double_ac"): 100_000, ("cartpole", "ac"): 250_000}
+         ("cartpole", "double_ac"): 100_000, ("cartpole", "ac"): 250_000, ("pendulum", "catv"): 500_000,
+         ("acrobot", "catv"): 250_000}
 SPECS = ROOT / "specs" / "thesis"
 
 
 def thesis_params(env: str) -> dict:
-    """The thesis' trace decays: lambda_w 0.9375; lambda_theta 0.75 (cart pole) or 0 (mountain car)."""
+    """The thesis' trace decays: lambda_w 0.9375; lambda_theta 0.75 (cart pole) or 0 (mountain car, and the
+    new problems, whose sweeps take mountain car's values)."""
     return {"lambda_w": 0.9375, "lambda_theta": 0.75 if env == "cartpole" else 0.0}
 
 
@@ -70,7 +72,9 @@ def main() -> None:
     args = parser.parse_args()
     repeats = 3 if args.quick else 5
     fast_steps = {"cartpole": 20_000 if args.quick else 50_000,
-                  "mountaincar": 100_000 if args.quick else 500_000}
+                  "mountaincar": 100_000 if args.quick else 500_000,
+                  "pendulum": 100_000 if args.quick else 500_000,
+                  "acrobot": 50_000 if args.quick else 200_000}
     ref_steps = 200 if args.quick else 500
 
     with tempfile.TemporaryDirectory() as cache:
@@ -85,7 +89,7 @@ def main() -> None:
     header = f"{'env':12s} {'algorithm':10s} {'run_trial':>12s} {'reference':>11s} {'ratio':>8s}" \
              f" {'us/step':>8s} {'thesis C++':>11s} {'goal':>9s}"
     print(header + "\n" + "-" * len(header))
-    for env in ("cartpole", "mountaincar"):
+    for env in fast_steps:
         for algorithm in ("ac", "catv", "double_ac"):
             fast = fast_rate(env, algorithm, fast_steps[env], repeats)
             ref = reference_rate(env, algorithm, ref_steps, 3)

@@ -141,7 +141,8 @@ def resolve_params(env: str, algorithm: str, params: Mapping[str, Any] | None = 
         if problem:
             raise ParameterError(name, problem)
         resolved[name] = value
-    if resolved.get("shared_critic") and "alpha_w_hat" in given:
+    # a resolved set (as stored) carries the default; another value would be a setting with no effect
+    if resolved.get("shared_critic") and resolved["alpha_w_hat"] != table["alpha_w_hat"].default:
         raise ParameterError("alpha_w_hat", "does not apply with shared_critic: there is no type-level critic",
                              relation=True)
     _check_relations(env, algorithm, resolved)

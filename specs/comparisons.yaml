@@ -34,9 +34,31 @@ comparisons:
   - title: "Mountain car, the thesis' greedy type: multilevel (clipped, truncated) vs single-level (as fig. 4.17)"
     sweeps: [mc-low-step-clipped-thesis-greedy, mc-low-step-truncated-thesis-greedy, mc-single]
     settings: [alpha_w, alpha_theta]
+  # beyond the thesis (specs/next): its comparison protocol on two new problems, and the
+  # type choosers its conclusion proposes beside its own
+  - title: "Pendulum: multilevel (CATV clipped, truncated; double actor-critic) vs single-level"
+    sweeps: [pd-catv-clipped, pd-catv-truncated, pd-double-ac, pd-single]
+    settings: [alpha_w, alpha_theta]
+  - title: "Acrobot: multilevel (CATV clipped, truncated; double actor-critic) vs single-level"
+    sweeps: [acro-catv-clipped, acro-catv-truncated, acro-double-ac, acro-single]
+    settings: [alpha_w, alpha_theta]
+  - title: "Cart pole, double actor-critic: one critic for both levels vs the type level's own critic"
+    sweeps: [cp-low-step-shared-critic, cp-low-step-clipped]
+    settings: [alpha_w, alpha_theta]
+  - title: "Cart pole, CATV: SARSA over types vs the greedy target"
+    sweeps: [cp-low-step-catv-chosen, cp-low-step-catv]
+    settings: [alpha_w, alpha_theta]
+  - title: "Mountain car, CATV clipped: SARSA over types vs the greedy target"
+    sweeps: [mc-low-step-clipped-chosen, mc-low-step-clipped]
+    settings: [alpha_w, alpha_theta]
+  - title: "Mountain car, double actor-critic: one critic for both levels vs the type level's own critic"
+    sweeps: [mc-double-ac-shared-critic, mc-double-ac]
+    settings: [alpha_w, alpha_theta]
 curves:
   - {name: cp-multilevel-vs-single, sweeps: [cp-low-step-clipped, cp-single]}
   - {name: cp-stable-multilevel-vs-single, sweeps: [cp-low-step-stable-type-critic, cp-single]}
   - {name: mc-multilevel-vs-single, sweeps: [mc-low-step-clipped, mc-single]}
   - {name: mc-thesis-greedy-vs-single, sweeps: [mc-epsilon-thesis-greedy, mc-single]}
   - {name: mc-fixed-start-multilevel-vs-single, sweeps: [mc-low-step-clipped-fixed-start, mc-single-fixed-start]}
+  - {name: pd-multilevel-vs-single, sweeps: [pd-catv-clipped, pd-double-ac, pd-single]}
+  - {name: acro-multilevel-vs-single, sweeps: [acro-catv-clipped, acro-double-ac, acro-single]}

@@ -67,7 +67,7 @@ def test_result_fields():
         ("cartpole", "ac", {"actor_step_scaling": "natural"}, "actor_step_scaling"),
         ("cartpole", "ac", {"low_x": 5.0}, "high_x"),
         ("cartpole", "ac", {"offsets": 64, "tiles_theta": 100}, "offsets"),  # too many weights
-        ("pendulum", "ac", {}, "env"),
+        ("nowhere", "ac", {}, "env"),
         ("cartpole", "sarsa", {}, "algorithm"),
     ],
 )
@@ -99,3 +99,13 @@ def test_resolved_parameters_are_complete():
         core.run_trial("cartpole", "double_ac", r, 500, 1, 5).curve,
         core.run_trial("cartpole", "double_ac", {"alpha_r": 1}, 500, 1, 5).curve,
     )
+
+
+def test_a_resolved_set_runs_again_as_stored_with_every_option():
+    """What the store keeps (the resolved set, defaults included) is what a worker runs: it
+    must pass validation again, for the type choosers too."""
+    for algorithm, params in (("double_ac", {"shared_critic": True}), ("catv", {"type_target": "chosen"})):
+        stored = resolve_params("mountaincar", algorithm, params)
+        assert resolve_params("mountaincar", algorithm, stored) == stored
+    with pytest.raises(ParameterError, match="alpha_w_hat: does not apply with shared_critic"):
+        resolve_params("cartpole", "double_ac", {"shared_critic": True, "alpha_w_hat": 0.01})
