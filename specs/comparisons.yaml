@@ -60,5 +60,5 @@ curves:
   - {name: mc-multilevel-vs-single, sweeps: [mc-low-step-clipped, mc-single]}
   - {name: mc-thesis-greedy-vs-single, sweeps: [mc-epsilon-thesis-greedy, mc-single]}
   - {name: mc-fixed-start-multilevel-vs-single, sweeps: [mc-low-step-clipped-fixed-start, mc-single-fixed-start]}
-  - {name: pd-multilevel-vs-single, sweeps: [pd-catv-clipped, pd-double-ac, pd-single]}
-  - {name: acro-multilevel-vs-single, sweeps: [acro-catv-clipped, acro-double-ac, acro-single]}
+  - {name: pd-multilevel-vs-single, sweeps: [pd-catv-clipped, pd-single]}
+  - {name: acro-multilevel-vs-single, sweeps: [acro-catv-clipped, acro-single]}
