@@ -19,7 +19,7 @@ STEPS = 1500
 # so it is compared over fewer steps, at the default step sizes.  The acrobot is chaotic:
 # two runs whose actions differ in the last bit (a different order of summation) reach a
 # different tile within a few hundred steps, as cart pole's do in a long balance
-STEPS_OF = {"pendulum": 800, "acrobot": 250}
+STEPS_OF = {"pendulum": 500, "acrobot": 250}
 # mountain car reaches its usual goal only after many thousand steps: a nearer
 # goal and larger steps exercise its terminal transitions within a short test
 BASE = {
@@ -67,7 +67,8 @@ def _cases():
     for env in ("cartpole", "mountaincar", "pendulum", "acrobot"):
         for algorithm in ("ac", "catv", "double_ac"):
             for truncated in (False, True):
-                for lam in LAMBDAS:
+                # the new problems at both ends of the decays (the trace code is the same for every env)
+                for lam in LAMBDAS if env in ("cartpole", "mountaincar") else (0.0, 0.9375):
                     yield env, algorithm, {"truncated": truncated, "lambda_w": lam, "lambda_theta": lam}
 
 

@@ -28,10 +28,18 @@ PER_STEP = {
 COUNT = """
 import importlib, json, re, sys
 import core
-for env, algorithm, params in (("cartpole", "double_ac", {}), ("mountaincar", "catv", {}),
-                               ("pendulum", "catv", {"type_target": "chosen"}),
-                               ("acrobot", "double_ac", {"shared_critic": True})):
+import numpy as np
+from core import envs
+for env, algorithm, params in (("cartpole", "double_ac", {"shared_critic": True}),
+                               ("mountaincar", "catv", {"type_target": "chosen"})):
     core.run_trial(env, algorithm, params, 50, 0, 1)
+for env in ("pendulum", "acrobot"):  # their own compiled functions, without two more kernels to compile
+    e, p = envs.environment(env), envs.constants_of(env)
+    state, out = np.zeros(len(e.variables)), np.zeros(len(e.variables))
+    e.reset(np.random.default_rng(0), p, state)
+    e.step(state, 0.5, p)
+    if e.observe is not None:
+        e.observe(state, p, out)
 found = {}
 for module, names in json.loads(sys.argv[1]).items():
     for name in names:
