@@ -141,15 +141,15 @@ def resolve_params(env: str, algorithm: str, params: Mapping[str, Any] | None = 
         if problem:
             raise ParameterError(name, problem)
         resolved[name] = value
-    # a resolved set (as stored) carries the default; another value would be a setting with no effect
-    if resolved.get("shared_critic") and resolved["alpha_w_hat"] != table["alpha_w_hat"].default:
-        raise ParameterError("alpha_w_hat", "does not apply with shared_critic: there is no type-level critic",
-                             relation=True)
-    _check_relations(env, algorithm, resolved)
+    _check_relations(env, algorithm, resolved, table)
     return dict(sorted(resolved.items()))
 
 
-def _check_relations(env: str, algorithm: str, r: dict[str, Any]) -> None:
+def _check_relations(env: str, algorithm: str, r: dict[str, Any], table: dict[str, Param]) -> None:
+    # a resolved set (as stored) carries the default; another value would be a setting with no effect
+    if r.get("shared_critic") and r["alpha_w_hat"] != table["alpha_w_hat"].default:
+        raise ParameterError("alpha_w_hat", "does not apply with shared_critic: there is no type-level critic",
+                             relation=True)
     e = environment(env)
     for v in e.variables:
         if not r[f"low_{v.name}"] < r[f"high_{v.name}"]:
