@@ -1,7 +1,7 @@
 """Speed of this checkout's core.run_trial side by side with another copy of core, cell by cell.
 
     git archive HEAD~1 core | tar -x -C /tmp/base     # the copy to compare with
-    .venv/bin/python bench/compare_core.py /tmp/base [--rounds 7]
+    .venv/bin/python bench/compare_core.py /tmp/base [--rounds 7] [--cells pendulum:catv,acrobot:catv]
 
 Two long-lived processes, one per copy (each with its own numba cache), take turns trial by
 trial, alternating which goes first, so that both see the same machine at the same time;
@@ -62,8 +62,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("base", type=Path, help="a folder holding the other copy's core/")
     parser.add_argument("--rounds", type=int, default=7)
+    parser.add_argument("--cells", help="ENV:ALGORITHM,... (default: every environment and algorithm)")
     args = parser.parse_args()
     cells = [(env, algorithm) for env in STEPS for algorithm in ("ac", "catv", "double_ac")]
+    if args.cells:
+        wanted = [tuple(cell.split(":", 1)) for cell in args.cells.split(",")]
+        if unknown := [c for c in wanted if c not in cells]:
+            parser.error(f"unknown cells {unknown}; known: {cells}")
+        cells = wanted  # type: ignore[assignment]
     with tempfile.TemporaryDirectory() as here_cache, tempfile.TemporaryDirectory() as base_cache:
         here, base = Runner(ROOT, here_cache), Runner(args.base.resolve(), base_cache)
         for env, algorithm in cells:  # compile (or fail: a cell the other copy does not have)

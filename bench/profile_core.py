@@ -1,9 +1,9 @@
 """Where a trial's time goes, per compiled function: ``perf`` samples mapped to numba's code.
 
-    .venv/bin/python bench/profile_core.py [SWEEP] [--steps N] [--config I] [--instructions FUNCTION]
+    .venv/bin/python bench/profile_core.py [SWEEP] [--specs DIR] [--steps N] [--config I] [--instructions FUNCTION]
 
-Runs one full configuration of a thesis sweep (``specs/thesis/SWEEP.json``, by default
-mc-epsilon; ``--config``: which of its configurations) under ``perf record`` and prints each
+Runs one full configuration of a sweep (``DIR/SWEEP.json``; by default specs/thesis/mc-epsilon;
+``--config``: which of its configurations) under ``perf record`` and prints each
 compiled function's share of the samples.  ``--instructions moved_committed_values`` also
 prints that function's machine code with each instruction's share (a sample usually lands
 just after the instruction that stalled).  perf does not know numba's functions: the trial
@@ -46,14 +46,14 @@ def address_of(library, name: str) -> int:  # type: ignore[no-untyped-def]
         return 0
 
 
-def child(sweep: str, index: int, steps: int, out: Path) -> None:
+def child(spec_file: Path, index: int, steps: int, out: Path) -> None:
     """Compile, write every function's address (and code, for --instructions), run the trial."""
     from numba.core.registry import CPUDispatcher
 
     import core
     from service.store.specs import SweepSpec, expand
 
-    spec = SweepSpec.model_validate_json((ROOT / "specs" / "thesis" / f"{sweep}.json").read_text())
+    spec = SweepSpec.model_validate_json(spec_file.read_text())
     config = expand(spec, max_trials=10**9)[0][index]
     core.run_trial(config.env, config.algorithm, config.params, 10, 0, 1)
     functions: dict[int, tuple[int, str]] = {}  # address: (size, name)
@@ -77,7 +77,7 @@ def child(sweep: str, index: int, steps: int, out: Path) -> None:
             f.write(f"{address} {size} {name}\n")
             (out / f"{address}.bin").write_bytes(ctypes.string_at(address, size))
     own = {k: config.params[k] for k in [*spec.params, *spec.grid]}
-    print(f"{sweep} configuration {index}: {config.algorithm} on {config.env}, {own}", flush=True)
+    print(f"{spec_file.stem} configuration {index}: {config.algorithm} on {config.env}, {own}", flush=True)
     result = core.run_trial(config.env, config.algorithm, config.params, steps, 0, 10)
     print(f"{steps:,} steps in {result.seconds:.2f} s: {1e6 * result.seconds / steps:.2f} us per step")
 
@@ -97,20 +97,21 @@ def refcount_functions() -> dict[int, tuple[int, str]]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep", nargs="?", default="mc-epsilon")
+    parser.add_argument("--specs", type=Path, default=ROOT / "specs" / "thesis", help="the folder of SWEEP.json")
     parser.add_argument("--steps", type=int, default=1_000_000)
     parser.add_argument("--config", type=int, default=0, help="which of the sweep's configurations")
     parser.add_argument("--instructions", metavar="FUNCTION", help="annotate this function's machine code")
     parser.add_argument("--child", type=Path, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
-        child(args.sweep, args.config, args.steps, args.child)
+        child(args.specs / f"{args.sweep}.json", args.config, args.steps, args.child)
         return
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
         env = {**os.environ, "NUMBA_CACHE_DIR": str(out / "cache")}
         subprocess.run(["perf", "record", "-q", "-F", "5000", "-o", str(out / "perf.data"), sys.executable,
-                        __file__, args.sweep, "--steps", str(args.steps), "--config", str(args.config),
-                        "--child", str(out)], env=env, check=True)
+                        __file__, args.sweep, "--specs", str(args.specs.resolve()), "--steps", str(args.steps),
+                        "--config", str(args.config), "--child", str(out)], env=env, check=True)
         script = subprocess.run(["perf", "script", "-i", str(out / "perf.data"), "-F", "ip,dso"],
                                 capture_output=True, text=True, check=True).stdout
         table = [line.split(" ", 2) for line in (out / "functions.txt").read_text().splitlines()]
