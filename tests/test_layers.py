@@ -13,7 +13,7 @@ LAYERS = {
     "core": "core",
     # the service package's base (its errors and settings) sits with the store, below everything else
     "service": "store", "service.store": "store",
-    "service.api": "api",
+    "service.api": "api", "service.dashboard": "api",
     "worker": "worker",
     "service.analysis": "analysis",
     "service.client": "client",

@@ -7,7 +7,7 @@ from fastapi import FastAPI
 
 from service.api.errors import install_handlers
 from service.api.guard import BodyGuard
-from service.api.routes import docs, envs, health, sweeps
+from service.api.routes import dashboard, docs, envs, health, sweeps
 from service.settings import Settings, get_settings
 from service.store.aggregates import AggregateCache
 from service.store.engine import Store
@@ -45,4 +45,5 @@ def create_app(settings: Settings | None = None, on_start: Callable[[FastAPI], N
     app.include_router(sweeps.router)
     app.include_router(envs.router)
     app.include_router(docs.router)
+    app.include_router(dashboard.router)
     return app

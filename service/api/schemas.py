@@ -1,5 +1,6 @@
 """Pydantic models of every HTTP response (requests: ``service.store.specs.SweepSpec``)."""
 
+from datetime import datetime
 from typing import Any, Literal
 
 from pydantic import BaseModel, Field
@@ -45,6 +46,8 @@ class SweepOut(BaseModel):
     status: Status
     spec: dict[str, Any]
     progress: Progress
+    created_at: datetime = Field(description="when it was submitted (UTC)")
+    finished_at: datetime | None = Field(description="when its last trial ended, or null while any is left")
 
 
 class SweepList(BaseModel):
@@ -103,6 +106,8 @@ class SignificanceRow(BaseModel):
     test: Literal["student", "welch"]
     p_value: float
     significant: bool
+    p_holm: float = Field(description="p_value adjusted by Holm's step-down method over the rows of this table")
+    significant_holm: bool = Field(description="p_holm < alpha")
 
 
 class Significance(BaseModel):
@@ -132,6 +137,8 @@ class Curves(BaseModel):
 class Health(BaseModel):
     status: Literal["ok"]
     database: str
+    token_for_writes: bool = Field(description="writes need 'Authorization: Bearer <token>'")
+    token_for_reads: bool = Field(description="reads need it too")
 
 
 class ParameterOut(BaseModel):

@@ -12,7 +12,7 @@ from sqlalchemy.orm import Session
 
 from service.errors import NotFound
 from service.store import queue
-from service.store.models import Config, Sweep, SweepConfig, SweepTrial, Trial
+from service.store.models import Config, Sweep, SweepConfig, SweepTrial, Trial, as_utc
 
 
 @dataclass(frozen=True)
@@ -32,7 +32,8 @@ def sweep_fields(sweep: Sweep, counts: dict[str, int]) -> dict[str, Any]:
     """A sweep as the API shows it (``GET /sweeps/{id}``): its status derived from ``counts``,
     its ``progress``."""
     return {"id": sweep.id, "name": sweep.name, "status": queue.derive_status(sweep.status, counts),
-            "spec": sweep.spec, "progress": counts}
+            "spec": sweep.spec, "progress": counts, "created_at": as_utc(sweep.created_at),
+            "finished_at": as_utc(sweep.finished_at)}
 
 
 def sweep_view(session: Session, sweep: Sweep) -> dict[str, Any]:
@@ -47,13 +48,15 @@ def sweep_page(*, session: Session, after: int, limit: int) -> Page:
     return Page([sweep_fields(s, counts[s.id]) for s in shown], shown[-1].id if len(sweeps) > limit else None)
 
 
-def trial_page(*, session: Session, sweep_id: int, after: int, limit: int) -> Page:
-    """A sweep's trials with an id above ``after``, each as ``(trial, params)``."""
-    rows = session.execute(
-        select(Trial, Config.params).join(SweepTrial, SweepTrial.trial_id == Trial.id)
-        .join(Config, Config.id == Trial.config_id)
-        .where(SweepTrial.sweep_id == sweep_id, Trial.id > after)
-        .order_by(Trial.id).limit(limit + 1)).tuples().all()
+def trial_page(*, session: Session, sweep_id: int, after: int, limit: int, status: str | None = None) -> Page:
+    """A sweep's trials with an id above ``after`` (and ``status``, if given), each as
+    ``(trial, params)``."""
+    query = (select(Trial, Config.params).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+             .join(Config, Config.id == Trial.config_id)
+             .where(SweepTrial.sweep_id == sweep_id, Trial.id > after))
+    if status is not None:
+        query = query.where(Trial.status == status)
+    rows = session.execute(query.order_by(Trial.id).limit(limit + 1)).tuples().all()
     shown = list(rows[:limit])
     return Page(shown, shown[-1][0].id if len(rows) > limit else None)
 

@@ -189,17 +189,23 @@ def progress(*, session: Session, sweep_id: int) -> dict[str, int]:
 
 def progress_of(*, session: Session, sweep_ids: Sequence[int]) -> dict[int, dict[str, int]]:
     """``progress`` of several sweeps in one query (a page of the sweep list)."""
-    other = Config.results_version != RESULTS_VERSION
     rows = session.execute(
-        select(SweepTrial.sweep_id, Trial.status, other, func.count())
-        .join(Trial, SweepTrial.trial_id == Trial.id).join(Config, Config.id == Trial.config_id)
+        select(SweepTrial.sweep_id, Trial.status, func.count()).join(Trial, SweepTrial.trial_id == Trial.id)
         .where(SweepTrial.sweep_id.in_(list(sweep_ids)))
-        .group_by(SweepTrial.sweep_id, Trial.status, other)).tuples().all()
+        .group_by(SweepTrial.sweep_id, Trial.status)).tuples().all()
+    # apart, and only when any configuration is of another version (the configurations are few, the
+    # trials many): joining every trial to its configuration doubled the cost of a large sweep's progress
+    stale = Config.results_version != RESULTS_VERSION
+    other = session.execute(
+        select(SweepTrial.sweep_id, func.count())
+        .join(Trial, SweepTrial.trial_id == Trial.id).join(Config, Config.id == Trial.config_id)
+        .where(Trial.status == TrialStatus.pending, stale, SweepTrial.sweep_id.in_(list(sweep_ids)))
+        .group_by(SweepTrial.sweep_id)).tuples().all() if session.scalar(select(exists().where(stale))) else []
     out = {sid: {s.value: 0 for s in TrialStatus} | {"pending_other_version": 0} for sid in sweep_ids}
-    for sid, status, of_other, n in rows:
+    for sid, status, n in rows:
         out[sid][status] += int(n)
-        if of_other and status == TrialStatus.pending:
-            out[sid]["pending_other_version"] += int(n)
+    for sid, n in other:
+        out[sid]["pending_other_version"] = int(n)
     for counts in out.values():
         counts["total"] = sum(counts[s.value] for s in TrialStatus)
     return out

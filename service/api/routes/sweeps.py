@@ -29,6 +29,7 @@ from service.api.schemas import (
     Curves,
     Results,
     Significance,
+    Status,
     SweepList,
     SweepOut,
     TrialList,
@@ -97,7 +98,10 @@ def trial_out(t: Trial, params: dict[str, Any]) -> TrialOut:
                              "description": "a page of trials (JSON), or every trial (CSV, streamed)"},
                        **READ_ONE})
 async def list_trials(request: Request, sweep_id: SweepId, store: StoreDep, limit: Limit = PAGE_DEFAULT,
-                      after: After = 0, format: Literal["json", "csv"] = "json") -> TrialList | StreamingResponse:
+                      after: After = 0, format: Literal["json", "csv"] = "json",
+                      status: Annotated[Status | None, Query(description="only trials with this status "
+                                                             "(JSON pages; the CSV has every trial)")] = None,
+                      ) -> TrialList | StreamingResponse:
     if format == "csv":
         def parameters(session: Session) -> dict[int, dict[str, Any]]:
             get_sweep(session, sweep_id)
@@ -109,7 +113,7 @@ async def list_trials(request: Request, sweep_id: SweepId, store: StoreDep, limi
 
     def page(session: Session) -> TrialList:
         get_sweep(session, sweep_id)
-        p = pages.trial_page(session=session, sweep_id=sweep_id, after=after, limit=limit)
+        p = pages.trial_page(session=session, sweep_id=sweep_id, after=after, limit=limit, status=status)
         return TrialList(trials=[trial_out(t, params) for t, params in p.items], next=p.next)
 
     return await reading(request, page)
@@ -150,19 +154,32 @@ async def sweep_results(request: Request, sweep_id: SweepId, cache: CacheDep) ->
     return Results(configs=configs)
 
 
+ConfigIds = Annotated[str | None, Query(
+    pattern=r"^[1-9]\d{0,17}(,[1-9]\d{0,17})*$", max_length=4000,
+    description="only these configurations of the sweep (ids, comma-separated): a large sweep's whole answer "
+    "is big (curves) or grows with the square of its configurations (significance)")]
+
+
+def _config_ids(configs: str | None) -> tuple[int, ...] | None:
+    return tuple(sorted({int(c) for c in configs.split(",")})) if configs else None
+
+
 @router.get("/sweeps/{sweep_id}/significance", response_model=Significance, responses=READ_ONE)
 async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDep,
-                             alpha: Alpha = 0.05) -> Significance:
+                             alpha: Alpha = 0.05, configs: ConfigIds = None) -> Significance:
+    chosen = _config_ids(configs)
     rows = await reading(request, _aggregate(
-        cache, ("significance", sweep_id, alpha), (sweep_id,),
-        lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha)))
+        cache, ("significance", sweep_id, alpha, chosen), (sweep_id,),
+        lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha, configs=chosen)))
     return Significance(alpha=alpha, rows=rows)
 
 
 @router.get("/sweeps/{sweep_id}/curves", response_model=Curves, responses=READ_ONE)
-async def sweep_curves(request: Request, sweep_id: SweepId, cache: CacheDep) -> Curves:
-    curves = await reading(request, _aggregate(cache, ("curves", sweep_id), (sweep_id,),
-                                               lambda s: results.curves(session=s, sweep_id=sweep_id)))
+async def sweep_curves(request: Request, sweep_id: SweepId, cache: CacheDep, configs: ConfigIds = None) -> Curves:
+    chosen = _config_ids(configs)
+    curves = await reading(request, _aggregate(
+        cache, ("curves", sweep_id, chosen), (sweep_id,),
+        lambda s: results.curves(session=s, sweep_id=sweep_id, configs=chosen)))
     return Curves(curves=curves)
 
 
