@@ -3,6 +3,7 @@ and `mlsweep reproduce` in a fresh virtual environment outside the checkout: the
 and the specs travel inside the package."""
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -66,6 +67,11 @@ def test_migrate_serve_and_reproduce_from_the_wheel(installed, tmp_path):
         wait_until("the wheel's service answers", health, timeout=120)
         spec = {"name": "w", "env": "cartpole", "algorithm": "ac", "steps": 10, "seeds": 1, "curve_points": 5}
         assert httpx.post(url + "/sweeps", json=spec).status_code == 201
+        # the dashboard's files come with the wheel: its page and every file the page loads
+        page = httpx.get(url + "/").text
+        for path in ["/dashboard/app.js", "/dashboard/pages/sweep.js", "/dashboard/vendor/js-yaml-5.6.0.min.mjs",
+                     *re.findall(r'(?:src|href)="(/dashboard/[^"]+)"', page)]:
+            assert httpx.get(url + path).status_code == 200, path
     finally:
         os.killpg(serve.pid, signal.SIGTERM)
         serve.wait(60)
