@@ -1,10 +1,14 @@
-"""The dispatcher: claims pending trials, keeps a bounded number in flight on Ray, and
-records each result as it finishes.
+"""The dispatcher: claims pending trials, keeps a bounded number of tasks in flight on Ray,
+and records each result as it finishes.
 
-A trial's path: ``claim_pending_trials`` -> ``run_trial_task.remote`` -> ``ray.wait``
--> ``record_result`` (or ``record_failure`` with the error message).  Leases of the
-trials in flight are renewed while they run; a dispatcher that dies stops renewing,
-and its trials go back to pending when their lease ends (``requeue_expired``).
+A trial's path: ``claim_pending_trials`` -> a batch of ``run_trials_task.remote`` ->
+``ray.wait`` -> ``record_result`` (or ``record_failure`` with the error message), the
+results of every task that finished together in one transaction.  Trials are packed into
+tasks of about ``batch_seconds`` of estimated work (``worker.costs``, learnt from the
+trials that finish), fewer when there is not enough work to keep every CPU busy; a long
+trial goes alone.  Leases of the trials claimed and in flight are renewed while they run; a
+dispatcher that dies stops renewing, and its trials go back to pending when their lease
+ends (``requeue_expired``).
 """
 
 import functools
@@ -27,11 +31,13 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.store import queue
 from service.store.engine import DATABASE_ERRORS, session_scope
 from service.store.models import SweepTrial
-from worker.tasks import run_trial_task
+from worker.costs import CostModel
+from worker.tasks import run_trials_task
 
 log = logging.getLogger("mlsweep.dispatcher")
 OUTAGE_RETRY_SECONDS = 1.0  # how often a database that does not answer is tried again
 CAPACITY_SECONDS = 10.0
+MAX_CLAIM = 2000  # trials claimed in one transaction at most
 
 
 def default_worker_name() -> str:
@@ -71,9 +77,12 @@ class Dispatcher:
     # the only dispatcher on this database (SQLite): trials left running by a killed
     # predecessor go back to pending at once instead of at the end of their lease
     exclusive: bool = False
-    in_flight_per_cpu: float = 2.0
+    in_flight_per_cpu: float = 2.0  # tasks
+    batch_seconds: float = 1.0  # the estimated work of a task of small trials
+    max_batch: int = 500  # trials in one task at most
     on_result: Callable[[int], None] | None = None
-    _in_flight: dict = field(default_factory=dict)  # ObjectRef -> trial id
+    costs: CostModel = field(default_factory=CostModel)
+    _in_flight: dict = field(default_factory=dict)  # ObjectRef -> the batch (list of ClaimedTrial)
     # claimed ahead (up to one capacity), so that a finished task is replaced at once,
     # without waiting for the database
     _claimed: deque = field(default_factory=deque)
@@ -82,9 +91,10 @@ class Dispatcher:
     _down_since: float | None = None  # when the database stopped answering (monotonic)
     _last_try: float = 0.0
     _capacity: tuple[int, float] | None = None  # (capacity, when it was looked up)
+    _last_estimate: float | None = None  # of the last trial claimed
 
     def capacity(self) -> int:
-        """Trials to keep in flight: about twice the cluster's CPUs, looked up again every
+        """Tasks to keep in flight: about twice the cluster's CPUs, looked up again every
         ``CAPACITY_SECONDS`` (a node may join or leave; asking Ray costs the service's process time)."""
         now = time.monotonic()
         if self._capacity is None or now - self._capacity[1] > CAPACITY_SECONDS:
@@ -122,8 +132,9 @@ class Dispatcher:
                 self._with_database(self._record)
             if now - last_requeue > min(5.0, self.lease_seconds / 2) and self._with_database(self._requeue):
                 last_requeue = now
-            if len(self._claimed) < capacity and self._down_since is None:
-                self._with_database(functools.partial(self._claim, capacity - len(self._claimed)))
+            wanted = self._wanted(capacity)
+            if len(self._claimed) < wanted and self._down_since is None:
+                self._with_database(functools.partial(self._claim, min(MAX_CLAIM, wanted - len(self._claimed))))
             if not self._in_flight and not self._claimed:
                 stop.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
 
@@ -152,14 +163,40 @@ class Dispatcher:
 
     def _claim(self, limit: int) -> None:
         with session_scope(self.sessions) as session:
-            self._claimed.extend(queue.claim_pending_trials(
-                session=session, worker=self.name, limit=limit, lease_seconds=self.lease_seconds))
+            claimed = queue.claim_pending_trials(
+                session=session, worker=self.name, limit=limit, lease_seconds=self.lease_seconds)
+        self._claimed.extend(claimed)
+        if claimed:
+            self._last_estimate = self._estimate(claimed[-1])
+
+    def _estimate(self, c: queue.ClaimedTrial) -> float:
+        return self.costs.estimate(c.env, c.algorithm, c.steps)
+
+    def _wanted(self, capacity: int) -> int:
+        """Trials to hold claimed ahead: a task's worth for every task slot, at the size of the
+        trials claimed last (one claim per slot while nothing is known)."""
+        if not self._claimed:
+            return capacity if self._last_estimate is None else capacity * self._per_task(self._last_estimate)
+        return capacity * self._per_task(self._estimate(self._claimed[-1]))
+
+    def _per_task(self, estimate: float) -> int:
+        return max(1, min(self.max_batch, int(self.batch_seconds / max(estimate, 1e-9))))
 
     def _submit(self, capacity: int) -> None:
+        if not self._claimed or len(self._in_flight) >= capacity:
+            return
+        work = sum(self._estimate(c) for c in self._claimed)
         while self._claimed and len(self._in_flight) < capacity:
-            c = self._claimed.popleft()
-            ref = run_trial_task.remote(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
-            self._in_flight[ref] = c.trial_id
+            # no more than a fair share of what is claimed: every free slot gets work
+            target = min(self.batch_seconds, work / (capacity - len(self._in_flight)))
+            batch = [self._claimed.popleft()]
+            cost = self._estimate(batch[0])
+            while (self._claimed and len(batch) < self.max_batch
+                   and cost + (nxt := self._estimate(self._claimed[0])) <= target):
+                batch.append(self._claimed.popleft())
+                cost += nxt
+            work -= cost
+            self._in_flight[run_trials_task.remote(batch)] = batch
 
     def _wait(self, timeout: float) -> list[tuple[int, dict | None, str | None]]:
         refs = list(self._in_flight)
@@ -170,13 +207,21 @@ class Dispatcher:
         ready, _ = ray.wait(refs, num_returns=len(refs), timeout=0)
         finished: list[tuple[int, dict | None, str | None]] = []
         for ref in ready:
-            trial_id = self._in_flight.pop(ref)
+            batch = self._in_flight.pop(ref)
             try:
-                finished.append((trial_id, ray.get(ref), None))
-            except RayTaskError as e:  # the trial itself raised: data, not a retry
-                finished.append((trial_id, None, f"{type(e.cause).__name__}: {e.cause}"))
+                out = ray.get(ref)
+            except RayTaskError as e:  # the task itself raised (not a trial: those are outcomes)
+                finished += [(c.trial_id, None, f"{type(e.cause).__name__}: {e.cause}") for c in batch]
+                continue
             except Exception as e:  # noqa: BLE001 - retries exhausted (worker died repeatedly)
-                finished.append((trial_id, None, f"{type(e).__name__}: {e}"))
+                finished += [(c.trial_id, None, f"{type(e).__name__}: {e}") for c in batch]
+                continue
+            for c, o in zip(batch, out["outcomes"], strict=True):
+                if o.result is None:
+                    finished.append((o.trial_id, None, o.error))
+                    continue
+                finished.append((o.trial_id, {"result": o.result, "node_id": out["node_id"]}, None))
+                self.costs.observe(c.env, c.algorithm, c.steps, o.result.seconds, o.wall_seconds)
         return finished
 
     def _record(self) -> None:
@@ -200,7 +245,7 @@ class Dispatcher:
                 self.on_result(trial_id)
 
     def _renew(self) -> None:
-        held = list(self._in_flight.values()) + [c.trial_id for c in self._claimed]
+        held = [c.trial_id for batch in self._in_flight.values() for c in batch] + [c.trial_id for c in self._claimed]
         if not held and self._down_since is None:
             return  # after an outage it asks all the same: the probe of whether the database is back
         with session_scope(self.sessions) as session:

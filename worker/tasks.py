@@ -1,11 +1,23 @@
-"""The Ray task that runs one trial (the one place trials meet Ray)."""
+"""The Ray task that runs a batch of trials (the one place trials meet Ray).
+
+Small trials cost more to send, schedule and record than to run, so the dispatcher packs
+them into one task of about a fixed amount of work (``worker.costs``); a long trial goes
+alone.  An exception in a trial is that trial's outcome, not the batch's: the others run on.
+A worker process that dies takes the whole batch with it, and Ray runs the batch again;
+results are recorded once whatever runs twice (``service.store.queue.record_result``).
+"""
 
 import os
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import ray
 
 import core
+from core.trial import TrialResult
+from service.store.queue import ClaimedTrial
 
 # system failures (a dead worker process) are retried; an exception in the trial is data
 TASK_RETRIES = 3
@@ -14,11 +26,35 @@ TASK_RETRIES = 3
 TRIAL_NICENESS = 10
 
 
-@ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
-def run_trial_task(env: str, algorithm: str, params: dict[str, Any], steps: int, seed: int,
-                   curve_points: int) -> dict[str, Any]:
+@dataclass(frozen=True)
+class Outcome:
+    trial_id: int
+    result: TrialResult | None  # None: the trial raised
+    error: str | None
+    wall_seconds: float  # the trial's whole time in the task
+
+
+def run_batch(trials: Sequence[ClaimedTrial], run: Callable[..., TrialResult] = core.run_trial) -> list[Outcome]:
+    """Each trial in turn, its result or its error."""
+    out = []
+    for c in trials:
+        start = time.perf_counter()
+        try:
+            result: TrialResult | None = run(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
+            error = None
+        except Exception as e:  # noqa: BLE001 - the trial's own failure is its outcome
+            result, error = None, f"{type(e).__name__}: {e}"
+        out.append(Outcome(c.trial_id, result, error, time.perf_counter() - start))
+    return out
+
+
+def lower_priority() -> None:
     current = os.getpriority(os.PRIO_PROCESS, 0)
     if current < TRIAL_NICENESS:  # absolute, so a reused worker process is not lowered again
         os.setpriority(os.PRIO_PROCESS, 0, TRIAL_NICENESS)
-    result = core.run_trial(env, algorithm, params, steps, seed, curve_points)
-    return {"result": result, "node_id": ray.get_runtime_context().get_node_id()}
+
+
+@ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
+def run_trials_task(trials: list[ClaimedTrial]) -> dict[str, Any]:
+    lower_priority()
+    return {"outcomes": run_batch(trials), "node_id": ray.get_runtime_context().get_node_id()}

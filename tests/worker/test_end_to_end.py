@@ -14,7 +14,7 @@ from scipy import stats as sp
 
 import core
 from tests.support import free_port, kill_group, serve_in_process, start_service, wait_done, wait_until
-from worker.tasks import TASK_RETRIES, run_trial_task
+from worker.tasks import TASK_RETRIES, run_trials_task
 
 pytestmark = pytest.mark.ray
 
@@ -69,20 +69,16 @@ def test_a_trial_that_raises_is_failed_and_the_rest_goes_on(local_ray, tmp_path,
     spec = {**SPEC, "seeds": 3, "steps": 300, "grid": {"lambda_theta": [0.75]}}
     import worker.tasks as tasks
 
-    real = tasks.run_trial_task
-
-    class Boom:  # the task of seed 1 raises inside the trial
-        @staticmethod
-        def remote(env, algorithm, params, steps, seed, curve_points):
-            return (failing if seed == 1 else real).remote(env, algorithm, params, steps, seed, curve_points)
-
-    import ray
-
     @ray.remote(max_retries=0)
-    def failing(*args):
-        raise ZeroDivisionError("the trial divided by zero")
+    def batch_with_a_failing_seed(trials):  # the dispatcher's task, whose trial of seed 1 raises
+        def run(env, algorithm, params, steps, seed, curve_points):
+            if seed == 1:
+                raise ZeroDivisionError("the trial divided by zero")
+            return core.run_trial(env, algorithm, params, steps, seed, curve_points)
 
-    monkeypatch.setattr("worker.dispatcher.run_trial_task", Boom)
+        return {"outcomes": tasks.run_batch(trials, run), "node_id": "test"}
+
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", batch_with_a_failing_seed)
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
         s = wait_done(client.get, sid)
@@ -90,6 +86,11 @@ def test_a_trial_that_raises_is_failed_and_the_rest_goes_on(local_ray, tmp_path,
     assert s["status"] == "failed" and s["progress"]["done"] == 2 and s["progress"]["failed"] == 1
     (bad,) = [t for t in trials if t["status"] == "failed"]
     assert bad["seed"] == 1 and "ZeroDivisionError: the trial divided by zero" in bad["error"]
+    # the other trials of its batch were stored as they ran
+    for t in trials:
+        if t["status"] == "done":
+            local = core.run_trial("cartpole", "double_ac", t["params"], 300, t["seed"], spec.get("curve_points", 100))
+            assert local.total_return == t["total_return"]
 
 
 
@@ -143,10 +144,12 @@ def test_sigkill_mid_sweep_then_restart_finishes_every_trial_once(tmp_path):
 
 
 @ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
-def run_trial_saying_where(folder, env, algorithm, params, steps, seed, curve_points):
-    """The trial task, which first writes its worker process's pid (a file per attempt)."""
-    (Path(folder) / f"seed{seed}.{os.getpid()}").write_text("")
-    return run_trial_task._function(env, algorithm, params, steps, seed, curve_points)
+def run_trials_saying_where(folder, trials):
+    """The trials' task, which first writes its worker process's pid for each of its trials
+    (a file per attempt)."""
+    for c in trials:
+        (Path(folder) / f"seed{c.seed}.{os.getpid()}").write_text("")
+    return run_trials_task._function(trials)
 
 
 @pytest.mark.slow
@@ -159,10 +162,10 @@ def test_killed_ray_worker_process_is_retried(local_ray, tmp_path, monkeypatch):
 
     class Traced:  # the dispatcher's task, with its pid written down
         @staticmethod
-        def remote(*args):
-            return run_trial_saying_where.remote(str(folder), *args)
+        def remote(trials):
+            return run_trials_saying_where.remote(str(folder), trials)
 
-    monkeypatch.setattr("worker.dispatcher.run_trial_task", Traced)
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", Traced)
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
         first = wait_until("a trial in flight", lambda: sorted(folder.glob("seed0.*")), timeout=120)[0]

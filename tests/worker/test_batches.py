@@ -1,0 +1,114 @@
+"""Small trials go to Ray in batches of about the same estimated work, and batching keeps
+recording exactly-once: a worker process killed in the middle of a batch loses no trial of
+it and stores none twice."""
+
+import os
+import signal
+from pathlib import Path
+
+import pytest
+import ray
+
+import core
+from service.store.queue import ClaimedTrial
+from tests.support import serve_in_process, wait_done, wait_until
+from worker.costs import PRIOR_PER_STEP, PRIOR_SETUP, CostModel
+from worker.dispatcher import Dispatcher
+from worker.tasks import TASK_RETRIES, run_trials_task
+
+
+def claimed(n: int, steps: int, first: int = 1) -> list[ClaimedTrial]:
+    return [ClaimedTrial(first + i, 1, i, "mountaincar", "ac", {}, steps, 10) for i in range(n)]
+
+
+def packed(monkeypatch, trials: list[ClaimedTrial], capacity: int, **options) -> list[list[int]]:
+    """The batches the dispatcher sends for ``trials`` with ``capacity`` free task slots."""
+    sent = []
+
+    class Recorder:
+        @staticmethod
+        def remote(batch):
+            sent.append([c.trial_id for c in batch])
+            return object()
+
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", Recorder)
+    d = Dispatcher(sessions=None, **options)  # type: ignore[arg-type] - packing needs no database
+    d._claimed.extend(trials)
+    d._submit(capacity)
+    return sent
+
+
+def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
+    per_trial = PRIOR_SETUP + 100 * PRIOR_PER_STEP[("mountaincar", "ac")]
+    batches = packed(monkeypatch, claimed(2000, 100), capacity=4, batch_seconds=0.5)
+    assert len(batches) == 4
+    assert all(len(b) == int(0.5 / per_trial) or len(b) == int(0.5 / per_trial) + 1 for b in batches), \
+        [len(b) for b in batches]
+    flat = [t for b in batches for t in b]
+    assert flat == list(range(1, len(flat) + 1))  # in order, none twice
+
+
+def test_a_long_trial_goes_alone_and_little_work_is_spread_over_every_free_slot(monkeypatch):
+    long = claimed(3, 1_000_000)  # 2 s each, over the batch's 1 s
+    assert packed(monkeypatch, long, capacity=4) == [[1], [2], [3]]
+    few = claimed(8, 1000)  # 8 ms of work: 2 trials to each of 4 slots, not 8 in one task
+    assert packed(monkeypatch, few, capacity=4) == [[1, 2], [3, 4], [5, 6], [7, 8]]
+    assert packed(monkeypatch, claimed(10, 100), capacity=4, max_batch=2) == [[1, 2], [3, 4], [5, 6], [7, 8]]
+
+
+def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():
+    costs = CostModel()
+    prior = costs.estimate("pendulum", "catv", 1000)
+    assert prior == pytest.approx(PRIOR_SETUP + 1000 * PRIOR_PER_STEP[("pendulum", "catv")])
+    costs.observe("pendulum", "catv", 1000, kernel_seconds=0.05, wall_seconds=0.06)
+    assert costs.per_step[("pendulum", "catv")] == pytest.approx(5e-5)  # the first is taken as it is
+    for _ in range(40):
+        costs.observe("pendulum", "catv", 1000, kernel_seconds=0.01, wall_seconds=0.011)
+    assert costs.estimate("pendulum", "catv", 1000) == pytest.approx(0.011, rel=0.01)
+    assert costs.estimate("cartpole", "ac", 10) == pytest.approx(costs.setup + 10 * PRIOR_PER_STEP[("cartpole", "ac")])
+
+
+@ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
+def run_trials_saying_where(folder, trials):
+    """The trials' task, which first writes its worker process's pid (a file per attempt)."""
+    (Path(folder) / f"batch{trials[0].trial_id}.{os.getpid()}").write_text(" ".join(str(c.trial_id) for c in trials))
+    return run_trials_task._function(trials)
+
+
+@pytest.mark.ray
+@pytest.mark.slow
+def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_ray, tmp_path, monkeypatch):
+    db_url = f"sqlite:///{tmp_path / 'batch.db'}"
+    # 400 trials of about 10 ms: tens to a task, of about a second each
+    spec = {"name": "batch", "env": "mountaincar", "algorithm": "ac", "steps": 5_000, "seeds": 100,
+            "grid": {"alpha_w": [0.01, 0.03, 0.1, 0.3]}, "curve_points": 10}
+    folder = tmp_path / "attempts"
+    folder.mkdir()
+
+    class Traced:
+        @staticmethod
+        def remote(trials):
+            return run_trials_saying_where.remote(str(folder), trials)
+
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", Traced)
+    with serve_in_process(db_url) as client:
+        sid = client.post("/sweeps", json=spec).json()["id"]
+        first = wait_until("a batch of several trials in flight",
+                           lambda: [p for p in folder.glob("batch*") if len(p.read_text().split()) > 1], timeout=120)[0]
+        victims = [int(t) for t in first.read_text().split()]
+        done_before = {t["trial_id"] for t in client.get(f"/sweeps/{sid}/trials").json()["trials"]
+                       if t["status"] == "done"}
+        os.kill(int(first.suffix[1:]), signal.SIGKILL)
+        s = wait_done(client.get, sid)
+        trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]
+    assert len(victims) > 1
+    assert not set(victims) <= done_before, "the batch had finished before its worker was killed"
+    # the killed batch ran again in another worker process
+    assert len(list(folder.glob(f"batch{victims[0]}.*"))) == 2
+    assert s["status"] == "done" and s["progress"]["done"] == 400 == len(trials)
+    assert len({(t["config_id"], t["seed"]) for t in trials}) == 400
+    for t in trials:  # claimed once each (Ray's retry is not a new claim), and each the trial it is
+        assert t["attempts"] == 1
+        if t["trial_id"] in victims:
+            local = core.run_trial("mountaincar", "ac", t["params"], 5_000, t["seed"], 10)
+            assert (local.total_return, local.events) == (t["total_return"], t["events"])

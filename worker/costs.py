@@ -1,0 +1,37 @@
+"""What a trial costs, for packing small trials into Ray tasks of about the same work.
+
+A trial's time is a set-up (its parameters resolved, its learners built, its result sent)
+plus a cost per step that depends on the environment and the algorithm -- and on what the
+agent learns, which no table knows in advance: so both are learnt from the trials that
+finish (an exponentially weighted mean, quick to follow a sweep whose agents speed up or
+slow down), starting from priors measured on a 2-core machine of ours.
+"""
+
+from dataclasses import dataclass, field
+
+# seconds per step (bench/bench_core.py, rounded up): where nothing of the kind has finished yet
+PRIOR_PER_STEP = {("cartpole", "ac"): 4e-6, ("cartpole", "catv"): 7e-6, ("cartpole", "double_ac"): 10e-6,
+                  ("mountaincar", "ac"): 2e-6, ("mountaincar", "catv"): 3e-6, ("mountaincar", "double_ac"): 5e-6,
+                  ("pendulum", "ac"): 3e-6, ("pendulum", "catv"): 4e-6, ("pendulum", "double_ac"): 6e-6,
+                  ("acrobot", "ac"): 6e-6, ("acrobot", "catv"): 8e-6, ("acrobot", "double_ac"): 12e-6}
+UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
+PRIOR_SETUP = 2e-3  # seconds a trial costs besides its steps
+WEIGHT = 0.2  # of the newest trial in the running means
+
+
+@dataclass
+class CostModel:
+    per_step: dict[tuple[str, str], float] = field(default_factory=dict)
+    setup: float = PRIOR_SETUP
+
+    def estimate(self, env: str, algorithm: str, steps: int) -> float:
+        """Seconds the trial is expected to take in a task."""
+        rate = self.per_step.get((env, algorithm), PRIOR_PER_STEP.get((env, algorithm), UNKNOWN_PER_STEP))
+        return self.setup + steps * rate
+
+    def observe(self, env: str, algorithm: str, steps: int, kernel_seconds: float, wall_seconds: float) -> None:
+        """A finished trial: its steps took ``kernel_seconds``, the whole of it ``wall_seconds``."""
+        key = (env, algorithm)
+        rate = kernel_seconds / steps
+        self.per_step[key] = rate if key not in self.per_step else (1 - WEIGHT) * self.per_step[key] + WEIGHT * rate
+        self.setup = (1 - WEIGHT) * self.setup + WEIGHT * max(0.0, wall_seconds - kernel_seconds)
