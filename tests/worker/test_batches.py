@@ -4,17 +4,15 @@ it and stores none twice."""
 
 import os
 import signal
-from pathlib import Path
 
 import pytest
-import ray
 
 import core
 from service.store.queue import ClaimedTrial
 from tests.support import serve_in_process, wait_done, wait_until
+from tests.worker.traced import attempts, traced_task
 from worker.costs import PRIOR_PER_STEP, PRIOR_SETUP, CostModel
 from worker.dispatcher import Dispatcher
-from worker.tasks import TASK_RETRIES, run_trials_task
 
 
 def claimed(n: int, steps: int, first: int = 1) -> list[ClaimedTrial]:
@@ -68,13 +66,6 @@ def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():
     assert costs.estimate("cartpole", "ac", 10) == pytest.approx(costs.setup + 10 * PRIOR_PER_STEP[("cartpole", "ac")])
 
 
-@ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
-def run_trials_saying_where(folder, trials):
-    """The trials' task, which first writes its worker process's pid (a file per attempt)."""
-    (Path(folder) / f"batch{trials[0].trial_id}.{os.getpid()}").write_text(" ".join(str(c.trial_id) for c in trials))
-    return run_trials_task._function(trials)
-
-
 @pytest.mark.ray
 @pytest.mark.slow
 def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_ray, tmp_path, monkeypatch):
@@ -84,27 +75,21 @@ def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_
             "grid": {"alpha_w": [0.01, 0.03, 0.1, 0.3]}, "curve_points": 10}
     folder = tmp_path / "attempts"
     folder.mkdir()
-
-    class Traced:
-        @staticmethod
-        def remote(trials):
-            return run_trials_saying_where.remote(str(folder), trials)
-
-    monkeypatch.setattr("worker.dispatcher.run_trials_task", Traced)
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", traced_task(folder))
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
-        first = wait_until("a batch of several trials in flight",
-                           lambda: [p for p in folder.glob("batch*") if len(p.read_text().split()) > 1], timeout=120)[0]
-        victims = [int(t) for t in first.read_text().split()]
+        pid, batch = wait_until("a batch of several trials in flight",
+                                lambda: [a for a in attempts(folder) if len(a[1]) > 1], timeout=120)[0]
+        victims = [trial_id for trial_id, _ in batch]
         done_before = {t["trial_id"] for t in client.get(f"/sweeps/{sid}/trials").json()["trials"]
                        if t["status"] == "done"}
-        os.kill(int(first.suffix[1:]), signal.SIGKILL)
+        os.kill(pid, signal.SIGKILL)
         s = wait_done(client.get, sid)
         trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]
     assert len(victims) > 1
     assert not set(victims) <= done_before, "the batch had finished before its worker was killed"
     # the killed batch ran again in another worker process
-    assert len(list(folder.glob(f"batch{victims[0]}.*"))) == 2
+    assert sum(batch == trials_of for _, trials_of in attempts(folder)) == 2
     assert s["status"] == "done" and s["progress"]["done"] == 400 == len(trials)
     assert len({(t["config_id"], t["seed"]) for t in trials}) == 400
     for t in trials:  # claimed once each (Ray's retry is not a new claim), and each the trial it is

@@ -4,7 +4,6 @@ import contextlib
 import os
 import signal
 import subprocess
-from pathlib import Path
 
 import httpx
 import numpy as np
@@ -14,7 +13,7 @@ from scipy import stats as sp
 
 import core
 from tests.support import free_port, kill_group, serve_in_process, start_service, wait_done, wait_until
-from worker.tasks import TASK_RETRIES, run_trials_task
+from tests.worker.traced import attempts, traced_task
 
 pytestmark = pytest.mark.ray
 
@@ -143,15 +142,6 @@ def test_sigkill_mid_sweep_then_restart_finishes_every_trial_once(tmp_path):
     assert any(t["attempts"] == 2 for t in after if t["trial_id"] in in_flight)
 
 
-@ray.remote(max_retries=TASK_RETRIES, retry_exceptions=False)
-def run_trials_saying_where(folder, trials):
-    """The trials' task, which first writes its worker process's pid for each of its trials
-    (a file per attempt)."""
-    for c in trials:
-        (Path(folder) / f"seed{c.seed}.{os.getpid()}").write_text("")
-    return run_trials_task._function(trials)
-
-
 @pytest.mark.slow
 def test_killed_ray_worker_process_is_retried(local_ray, tmp_path, monkeypatch):
     db_url = f"sqlite:///{tmp_path / 'kill.db'}"
@@ -159,22 +149,20 @@ def test_killed_ray_worker_process_is_retried(local_ray, tmp_path, monkeypatch):
             "grid": {"epsilon": [0.1]}, "curve_points": 10}
     folder = tmp_path / "attempts"
     folder.mkdir()
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", traced_task(folder))
 
-    class Traced:  # the dispatcher's task, with its pid written down
-        @staticmethod
-        def remote(trials):
-            return run_trials_saying_where.remote(str(folder), trials)
+    def running_seed_0():
+        return [pid for pid, batch in attempts(folder) if any(seed == 0 for _, seed in batch)]
 
-    monkeypatch.setattr("worker.dispatcher.run_trials_task", Traced)
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
-        first = wait_until("a trial in flight", lambda: sorted(folder.glob("seed0.*")), timeout=120)[0]
+        pid = wait_until("a trial in flight", running_seed_0, timeout=120)[0]
         assert client.get(f"/sweeps/{sid}").json()["progress"]["done"] == 0  # it runs still
-        os.kill(int(first.suffix[1:]), signal.SIGKILL)  # the worker process that runs seed 0
+        os.kill(pid, signal.SIGKILL)  # the worker process that runs seed 0
         s = wait_done(client.get, sid)
         trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]
     # seed 0 ran again, in another worker process, and was stored once
-    assert len(list(folder.glob("seed0.*"))) == 2
+    assert len(running_seed_0()) == 2
     assert s["status"] == "done" and all(t["status"] == "done" for t in trials)
     (seed0,) = [t for t in trials if t["seed"] == 0]
     local = core.run_trial("mountaincar", "catv", seed0["params"], 400_000, 0, 10)
