@@ -1,9 +1,13 @@
-"""End-to-end throughput of the embedded service: 1,000 tiny trials, and the cp-trace sweep.
+"""End-to-end throughput of the embedded service: 1,000 tiny trials (beside Ray Tune's grid
+search running the same trials), and the cp-trace sweep.
 
-    .venv/bin/python bench/bench_service.py [--skip-cp-trace]
+    .venv/bin/python bench/bench_service.py [--skip-cp-trace] [--skip-tune]
 
 Run by hand, not in CI.  Starts the app in-process with its dispatcher on an embedded Ray
-and a fresh SQLite database, as `mlsweep serve` does.
+and a fresh SQLite database, as `mlsweep serve` does.  The peer needs the ``bench`` extra
+(``pip install -c constraints.txt -e ".[bench]"``): Ray Tune runs the same 1,000
+``core.run_trial`` calls as a grid search on the same Ray, once with ``reuse_actors=True``
+and once with its defaults; its figures print beside ours, with their ratio.
 """
 
 import argparse
@@ -37,25 +41,56 @@ def run(client: TestClient, spec: dict) -> tuple[float, list[dict]]:
     return wall, client.get(f"/sweeps/{sid}/trials").json()["trials"]
 
 
+def tune_trial(config: dict) -> dict:
+    """One of TINY's trials, as a Ray Tune function trainable."""
+    import core
+
+    r = core.run_trial("cartpole", "ac", {"alpha_r": config["alpha_r"]}, 100, config["seed"], 10)
+    return {"total_return": r.total_return}
+
+
+def run_tune(storage: str, reuse_actors: bool) -> float:
+    """Wall seconds of Ray Tune's grid search over TINY's 1,000 trials."""
+    from ray import tune
+
+    space = {"alpha_r": tune.grid_search(TINY["grid"]["alpha_r"]), "seed": tune.grid_search(list(range(TINY["seeds"])))}
+    start = time.perf_counter()
+    tuner = tune.Tuner(tune.with_resources(tune_trial, {"cpu": 1}), param_space=space,
+                       tune_config=tune.TuneConfig(reuse_actors=reuse_actors),
+                       run_config=tune.RunConfig(storage_path=storage, verbose=0))
+    results = tuner.fit()
+    wall = time.perf_counter() - start
+    assert len(results) == 1000 and not results.errors, results.errors
+    return wall
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--skip-cp-trace", action="store_true")
+    parser.add_argument("--skip-tune", action="store_true", help="do not run the Ray Tune peer")
     args = parser.parse_args()
+    os.environ.setdefault("RAY_AIR_NEW_OUTPUT", "0")
     start_ray(None)
     import ray
 
     cpus = ray.cluster_resources()["CPU"]
+    print(f"machine: {os.cpu_count()} CPUs; Ray sees {cpus:.0f}")
     with tempfile.TemporaryDirectory() as tmp:
         with embedded_service(f"sqlite:///{tmp}/bench.db") as client:
             run(client, {**TINY, "seeds": 4, "name": "warm-up"})  # compile in every Ray worker
             wall, trials = run(client, TINY)
-            print(f"machine: {os.cpu_count()} CPUs; Ray sees {cpus:.0f}")
-            print(f"1,000 trials of 100 steps: {wall:.2f} s wall, {len(trials) / wall:.0f} trials/s (goal >= 200)")
+            ours = len(trials) / wall
+            print(f"mlsweep, 1,000 trials of 100 steps: {wall:6.2f} s wall, {ours:6.0f} trials/s (goal >= 1,000)")
             if not args.skip_cp_trace:
                 wall, trials = run(client, CP_TRACE)
                 busy = sum(t["seconds"] for t in trials)
                 print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = {busy / cpus:.1f} s;"
                       f" ratio {wall / (busy / cpus):.3f} (goal <= 1.15)")
+        if not args.skip_tune:
+            for reuse in (True, False):
+                wall = run_tune(f"{tmp}/tune-{reuse}", reuse)
+                print(f"Ray Tune grid search, the same 1,000 trials, reuse_actors={reuse}: {wall:6.2f} s wall,"
+                      f" {1000 / wall:6.1f} trials/s; mlsweep / Tune = {ours / (1000 / wall):.1f}")
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from core import stats
-from service.errors import NotFound
+from service.errors import NotFound, Unprocessable
 from service.store.models import Config, SweepConfig, SweepTrial, Trial, TrialStatus
 
 
@@ -62,14 +62,24 @@ def _with_holm(rows: list[dict[str, Any]], alpha: float) -> list[dict[str, Any]]
     return rows
 
 
-def significance(*, session: Session, sweep_id: int, alpha: float = 0.05,
-                 configs: tuple[int, ...] | None = None) -> list[dict[str, Any]]:
-    """Every pair of the sweep's configurations (or of ``configs`` among them: a large
-    sweep's table grows with the square of its configurations), compared as thesis §4.2.2."""
+def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, configs: tuple[int, ...] | None = None,
+                 top: int | None = None, max_configs: int | None = None) -> list[dict[str, Any]]:
+    """Every pair of the sweep's configurations, compared as thesis §4.2.2: of all of them (at
+    most ``max_configs``: the table grows with the square of their number), of ``configs``
+    among them (grid order), or of the ``top`` by mean (best first; unrun ones never)."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     if configs is not None:
         _check_known(configs, {s.config_id for s in samples}, sweep_id)
         samples = [s for s in samples if s.config_id in set(configs)]
+    elif top is not None:
+        ran = [s for s in samples if len(s.returns)]
+        samples = sorted(ran, key=lambda s: -float(np.mean(s.returns)))[:top]
+    elif max_configs is not None and len(samples) > max_configs:
+        pairs = len(samples) * (len(samples) - 1) // 2
+        raise Unprocessable(
+            f"sweep {sweep_id} has {len(samples):,} configurations, {pairs:,} pairs: ask for the best k with "
+            f"?top=k, or for some with ?configs=ID,... (a whole table is computed up to {max_configs:,})",
+            [{"loc": ["query", "top"], "msg": "needed for a sweep this large", "type": "too_large"}])
     data = {s.config_id: s.returns for s in samples}
     return _with_holm([_row(a, b, c) for a, b, c in stats.significance_table(data, alpha)], alpha)
 

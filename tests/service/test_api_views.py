@@ -90,6 +90,21 @@ def test_significance_of_chosen_configurations_and_holm(ran):
     assert client.get(f"/sweeps/{sweep_id}/significance?configs=1;2").status_code == 422
 
 
+def test_a_large_sweep_asks_for_the_top_k_or_chosen_configurations(ran, db_url):
+    client, sweep_id = ran
+    means = {c["config_id"]: c["mean"] for c in client.get(f"/sweeps/{sweep_id}/results").json()["configs"]}
+    best_two = sorted(means, key=lambda c: -means[c])[:2]
+    rows = client.get(f"/sweeps/{sweep_id}/significance?top=2").json()["rows"]
+    assert [(r["a"], r["b"]) for r in rows] == [tuple(best_two)]  # best first
+    assert client.get(f"/sweeps/{sweep_id}/significance?top=1").status_code == 422
+    with TestClient(create_app(Settings(db=db_url, max_table_configs=2))) as small:
+        r = small.get(f"/sweeps/{sweep_id}/significance")
+        assert r.status_code == 422 and "3 configurations, 3 pairs" in r.json()["detail"]
+        assert r.json()["errors"][0]["loc"] == ["query", "top"]
+        assert len(small.get(f"/sweeps/{sweep_id}/significance?top=2").json()["rows"]) == 1
+        assert len(small.get(f"/sweeps/{sweep_id}/significance?configs={best_two[0]},{best_two[1]}").json()["rows"]) == 1
+
+
 def test_curves_of_chosen_configurations(ran):
     client, sweep_id = ran
     every = client.get(f"/sweeps/{sweep_id}/curves").json()["curves"]

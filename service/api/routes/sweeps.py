@@ -165,12 +165,17 @@ def _config_ids(configs: str | None) -> tuple[int, ...] | None:
 
 
 @router.get("/sweeps/{sweep_id}/significance", response_model=Significance, responses=READ_ONE)
-async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDep,
-                             alpha: Alpha = 0.05, configs: ConfigIds = None) -> Significance:
+async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDep, settings: SettingsDep,
+                             alpha: Alpha = 0.05, configs: ConfigIds = None,
+                             top: Annotated[int | None, Query(ge=2, le=1000, description=(
+                                 "only the pairs among the k configurations with the highest mean, best first "
+                                 "(a sweep of more than MLSWEEP_MAX_TABLE_CONFIGS needs this or configs)"))] = None,
+                             ) -> Significance:
     chosen = _config_ids(configs)
     rows = await reading(request, _aggregate(
-        cache, ("significance", sweep_id, alpha, chosen), (sweep_id,),
-        lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha, configs=chosen)))
+        cache, ("significance", sweep_id, alpha, chosen, None if chosen else top), (sweep_id,),
+        lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha, configs=chosen, top=top,
+                                       max_configs=settings.max_table_configs)))
     return Significance(alpha=alpha, rows=rows)
 
 
