@@ -12,7 +12,9 @@ from playwright.sync_api import Browser, Page, sync_playwright
 CHROMIUM = os.environ.get("MLSWEEP_CHROMIUM", "/usr/bin/chromium")
 
 
-@pytest.fixture(scope="session")
+# the package's, not the session's: Playwright's sync API keeps an event loop running in this
+# thread while it is open, and a later test's asyncio.run() would find it there
+@pytest.fixture(scope="package")
 def browser() -> Iterator[Browser]:
     if not shutil.which(CHROMIUM):
         pytest.fail(f"no Chromium at {CHROMIUM}: ./dev test installs Debian's chromium package")
