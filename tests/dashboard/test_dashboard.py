@@ -6,6 +6,7 @@ stops a sweep, and nothing of a spec or an error runs as markup."""
 import json
 import math
 import re
+from pathlib import Path
 
 import httpx
 import pytest
@@ -106,6 +107,12 @@ def test_a_running_sweep_moves_on_the_sweeps_page_and_its_page_shows_the_api_num
         "() => document.getElementById('significance').data[0].z.flat().filter(v => v !== null)"))
         == sorted([r["p_holm"] for r in api_rows] * 2), timeout=30)
     assert all(math.isfinite(p) for p in drawn)
+    # the CSV download is the API's export
+    with page.expect_download() as download:
+        page.locator("#download-csv").click()
+    saved = Path(download.value.path()).read_text()
+    assert saved == httpx.get(f"{url}/sweeps/{sweep_id}/trials?format=csv", timeout=30).text
+    assert len(saved.splitlines()) == 25 and download.value.suggested_filename == f"sweep-{sweep_id}.csv"
     watched.assert_clean()
 
 
