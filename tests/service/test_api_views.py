@@ -102,7 +102,8 @@ def test_a_large_sweep_asks_for_the_top_k_or_chosen_configurations(ran, db_url):
         assert r.status_code == 422 and "3 configurations, 3 pairs" in r.json()["detail"]
         assert r.json()["errors"][0]["loc"] == ["query", "top"]
         assert len(small.get(f"/sweeps/{sweep_id}/significance?top=2").json()["rows"]) == 1
-        assert len(small.get(f"/sweeps/{sweep_id}/significance?configs={best_two[0]},{best_two[1]}").json()["rows"]) == 1
+        chosen = f"{best_two[0]},{best_two[1]}"
+        assert len(small.get(f"/sweeps/{sweep_id}/significance?configs={chosen}").json()["rows"]) == 1
 
 
 def test_curves_of_chosen_configurations(ran):
