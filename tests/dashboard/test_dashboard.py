@@ -110,8 +110,8 @@ def test_a_running_sweep_moves_on_the_sweeps_page_and_its_page_shows_the_api_num
     # the CSV download is the API's export
     with page.expect_download() as download:
         page.locator("#download-csv").click()
-    saved = Path(download.value.path()).read_text()
-    assert saved == httpx.get(f"{url}/sweeps/{sweep_id}/trials?format=csv", timeout=30).text
+    saved = Path(download.value.path()).read_bytes()
+    assert saved == httpx.get(f"{url}/sweeps/{sweep_id}/trials?format=csv", timeout=30).content
     assert len(saved.splitlines()) == 25 and download.value.suggested_filename == f"sweep-{sweep_id}.csv"
     watched.assert_clean()
 
