@@ -78,7 +78,7 @@ class Dispatcher:
     # predecessor go back to pending at once instead of at the end of their lease
     exclusive: bool = False
     in_flight_per_cpu: float = 2.0  # tasks
-    batch_seconds: float = 1.0  # the estimated work of a task of small trials
+    batch_seconds: float = 0.25  # the estimated work of a task of small trials
     max_batch: int = 500  # trials in one task at most
     on_result: Callable[[int], None] | None = None
     costs: CostModel = field(default_factory=CostModel)
@@ -132,9 +132,10 @@ class Dispatcher:
                 self._with_database(self._record)
             if now - last_requeue > min(5.0, self.lease_seconds / 2) and self._with_database(self._requeue):
                 last_requeue = now
+            held = len(self._claimed) + sum(len(batch) for batch in self._in_flight.values())
             wanted = self._wanted(capacity)
-            if len(self._claimed) < wanted and self._down_since is None:
-                self._with_database(functools.partial(self._claim, min(MAX_CLAIM, wanted - len(self._claimed))))
+            if held < wanted and self._down_since is None:
+                self._with_database(functools.partial(self._claim, min(MAX_CLAIM, wanted - held)))
             if not self._in_flight and not self._claimed:
                 stop.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
 
@@ -173,11 +174,13 @@ class Dispatcher:
         return self.costs.estimate(c.env, c.algorithm, c.steps)
 
     def _wanted(self, capacity: int) -> int:
-        """Trials to hold claimed ahead: a task's worth for every task slot, at the size of the
-        trials claimed last (one claim per slot while nothing is known)."""
-        if not self._claimed:
-            return capacity if self._last_estimate is None else capacity * self._per_task(self._last_estimate)
-        return capacity * self._per_task(self._estimate(self._claimed[-1]))
+        """Trials to hold, in flight and claimed: one per task slot of trials that go alone (a
+        dispatcher that held more would keep them from another that has free CPUs); of small
+        trials, two tasks' worth per slot, so that a finished task is followed at once. At the
+        size of the trials claimed last; one per slot while nothing is known."""
+        estimate = self._estimate(self._claimed[-1]) if self._claimed else self._last_estimate
+        per_task = 1 if estimate is None else self._per_task(estimate)
+        return capacity * per_task * (2 if per_task > 1 else 1)
 
     def _per_task(self, estimate: float) -> int:
         return max(1, min(self.max_batch, int(self.batch_seconds / max(estimate, 1e-9))))

@@ -47,7 +47,7 @@ def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
 
 
 def test_a_long_trial_goes_alone_and_little_work_is_spread_over_every_free_slot(monkeypatch):
-    long = claimed(3, 1_000_000)  # 2 s each, over the batch's 1 s
+    long = claimed(3, 1_000_000)  # 2 s each, over the batch's 0.25 s
     assert packed(monkeypatch, long, capacity=4) == [[1], [2], [3]]
     few = claimed(8, 1000)  # 8 ms of work: 2 trials to each of 4 slots, not 8 in one task
     assert packed(monkeypatch, few, capacity=4) == [[1, 2], [3, 4], [5, 6], [7, 8]]
@@ -70,7 +70,7 @@ def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():
 @pytest.mark.slow
 def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_ray, tmp_path, monkeypatch):
     db_url = f"sqlite:///{tmp_path / 'batch.db'}"
-    # 400 trials of about 10 ms: tens to a task, of about a second each
+    # 400 trials of about 10 ms: tens to a task, of about a quarter of a second each
     spec = {"name": "batch", "env": "mountaincar", "algorithm": "ac", "steps": 5_000, "seeds": 100,
             "grid": {"alpha_w": [0.01, 0.03, 0.1, 0.3]}, "curve_points": 10}
     folder = tmp_path / "attempts"
@@ -79,7 +79,7 @@ def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
         pid, batch = wait_until("a batch of several trials in flight",
-                                lambda: [a for a in attempts(folder) if len(a[1]) > 1], timeout=120)[0]
+                                lambda: [a for a in attempts(folder) if len(a[1]) > 1], timeout=120, every=0.01)[0]
         victims = [trial_id for trial_id, _ in batch]
         done_before = {t["trial_id"] for t in client.get(f"/sweeps/{sid}/trials").json()["trials"]
                        if t["status"] == "done"}
