@@ -83,8 +83,8 @@ class Dispatcher:
     on_result: Callable[[int], None] | None = None
     costs: CostModel = field(default_factory=CostModel)
     _in_flight: dict = field(default_factory=dict)  # ObjectRef -> the batch (list of ClaimedTrial)
-    # claimed ahead (up to one capacity), so that a finished task is replaced at once,
-    # without waiting for the database
+    # claimed, not yet sent (how many: ``_wanted``), so that a finished task is replaced at
+    # once, without waiting for the database
     _claimed: deque = field(default_factory=deque)
     # finished, not stored yet (the database did not answer): stored when it does
     _unrecorded: list = field(default_factory=list)

@@ -70,7 +70,8 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     if configs is not None:
         _check_known(configs, {s.config_id for s in samples}, sweep_id)
-        samples = [s for s in samples if s.config_id in set(configs)]
+        wanted = set(configs)
+        samples = [s for s in samples if s.config_id in wanted]
     elif top is not None:
         ran = [s for s in samples if len(s.returns)]
         samples = sorted(ran, key=lambda s: -float(np.mean(s.returns)))[:top]
