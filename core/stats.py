@@ -22,19 +22,34 @@ Answers where a test is undefined (never a NaN or an infinity):
 - summaries: ``mean`` None for no values, ``sd`` and ``se`` None for fewer than 2.
 
 Wherever SciPy gives a finite answer, that answer is the one returned.
+
+Beyond the thesis (Agarwal et al., NeurIPS 2021; Patterson et al., JMLR 2024): the
+interquartile mean, bootstrap confidence intervals over seeds (percentile and BCa),
+the probability of improvement P(X > Y), performance profiles, a hyperparameter's
+sensitivity, and Benjamini–Hochberg's adjustment beside Holm's. Every resampling
+draws from a generator made of the caller's seed (``np.random.default_rng(seed)``),
+so an answer is reproducible and, for one sample, draws exactly what
+``scipy.stats.bootstrap`` draws with that generator. Their degenerate answers:
+no values give None; a statistic that no resample can change (a constant sample, a
+single value) has the interval [estimate, estimate]; where BCa is undefined (the
+jackknife has no spread, or the estimate lies outside every resample) the percentile
+interval is returned.
 """
 
 import math
 import warnings
-from collections.abc import Hashable, Mapping, Sequence
+from collections.abc import Callable, Hashable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import combinations
-from typing import TypeVar
+from typing import Literal, TypeVar
 
 import numpy as np
-from scipy import stats
+from scipy import special, stats
 
 K = TypeVar("K", bound=Hashable)  # what names a sample: a configuration id, a setting
+Seed = int | Sequence[int]  # what np.random.default_rng takes: 0, or (0, config_id)
+Estimator = Literal["mean", "iqm"]
+Method = Literal["percentile", "bca"]
 
 
 @dataclass(frozen=True)
@@ -170,6 +185,19 @@ def holm(p_values: Sequence[float]) -> list[float]:
     return adjusted
 
 
+def benjamini_hochberg(p_values: Sequence[float]) -> list[float]:
+    """Benjamini and Hochberg's step-up adjustment (the false discovery rate), in the input
+    order: less strict than Holm's, which bounds the chance of any false positive."""
+    m = len(p_values)
+    order = sorted(range(m), key=lambda i: p_values[i], reverse=True)
+    adjusted = [0.0] * m
+    running = 1.0
+    for back, i in enumerate(order):
+        running = min(running, m / (m - back) * p_values[i])
+        adjusted[i] = running
+    return adjusted
+
+
 def curve_summary(curves: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The mean learning curve over runs (rows) and its standard error point by point;
     a standard error of 0 for fewer than two runs, and empty curves for none."""
@@ -179,3 +207,192 @@ def curve_summary(curves: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     mean = curves.mean(axis=0)
     se = curves.std(axis=0, ddof=1) / math.sqrt(n) if n > 1 else np.zeros_like(mean)
     return mean, se
+
+
+# --- Interval estimates over seeds -------------------------------------------------------
+
+@dataclass(frozen=True)
+class Interval:
+    estimate: float | None
+    low: float | None
+    high: float | None
+
+
+@dataclass(frozen=True)
+class Profile:
+    """The fraction of runs scoring above each threshold, with its bootstrap band."""
+    thresholds: list[float]
+    fraction: list[float | None]
+    low: list[float | None]
+    high: list[float | None]
+
+
+@dataclass(frozen=True)
+class Sensitivity:
+    """How much a result depends on one parameter: per value, the best configuration's
+    estimate (the other parameters tuned), and the spread of those across the values."""
+    values: list[Interval]
+    spread: Interval
+
+
+def iqm(scores: Sequence[float] | np.ndarray) -> float | None:
+    """The interquartile mean: the mean of the middle half (a quarter of the values cut at
+    each end, rounded down, as SciPy's trim_mean and rliable cut them)."""
+    x = np.asarray(scores, dtype=np.float64).ravel()
+    return float(stats.trim_mean(x, 0.25)) if len(x) else None
+
+
+def _iqm_along(x: np.ndarray, axis: int = -1) -> np.ndarray:
+    return np.asarray(stats.trim_mean(x, 0.25, axis=axis))
+
+
+ESTIMATORS: dict[str, Callable[..., np.ndarray]] = {"mean": np.mean, "iqm": _iqm_along}
+
+
+def _runs_by_tasks(scores: Sequence[float] | np.ndarray) -> np.ndarray:
+    """Scores as a (runs × tasks) matrix: one sample is one task."""
+    x = np.asarray(scores, dtype=np.float64)
+    return x.reshape(-1, 1) if x.ndim == 1 else x
+
+
+def _resample(x: np.ndarray, reps: int, rng: np.random.Generator) -> np.ndarray:
+    """(reps, runs × tasks) resamples, runs drawn with replacement within each task (stratified);
+    for one task exactly scipy.stats.bootstrap's draw with the same generator."""
+    n, tasks = x.shape
+    columns = [x[rng.integers(0, n, (reps, n)), j] for j in range(tasks)]
+    return np.concatenate(columns, axis=1)
+
+
+def bootstrap_distribution(scores: Sequence[float] | np.ndarray, estimator: Estimator = "mean",
+                           reps: int = 2000, seed: Seed = 0) -> np.ndarray:
+    """The estimator over ``reps`` stratified resamples of the runs (empty for no values)."""
+    x = _runs_by_tasks(scores)
+    if x.size == 0:
+        return np.empty(0)
+    return ESTIMATORS[estimator](_resample(x, reps, np.random.default_rng(seed)), axis=-1)
+
+
+def _quantiles(values: np.ndarray, lower: float, upper: float) -> tuple[float, float]:
+    low, high = np.quantile(values, [lower, upper])
+    return float(low), float(high)
+
+
+def _bca_levels(x: np.ndarray, estimate: float, boot: np.ndarray, estimator: Estimator,
+                level: float) -> tuple[float, float] | None:
+    """BCa's two quantile levels (Efron and Tibshirani 14.3, as SciPy computes them), None where
+    they are undefined."""
+    z0 = special.ndtri((np.count_nonzero(boot < estimate) + np.count_nonzero(boot <= estimate)) / (2 * len(boot)))
+    leave_one_out = ~np.eye(len(x), dtype=bool)
+    jack = ESTIMATORS[estimator](np.broadcast_to(x, (len(x), len(x)))[leave_one_out].reshape(len(x), -1), axis=-1)
+    u = jack.mean() - jack
+    spread = np.sum(u**2)
+    if spread == 0 or not np.isfinite(z0):
+        return None
+    a = np.sum(u**3) / (6 * spread**1.5)
+    z = special.ndtri((1 - level) / 2)
+    levels = [special.ndtr(z0 + (z0 + q) / (1 - a * (z0 + q))) for q in (z, -z)]
+    return (float(levels[0]), float(levels[1])) if np.all(np.isfinite(levels)) else None
+
+
+def bootstrap_interval(scores: Sequence[float] | np.ndarray, estimator: Estimator = "mean", level: float = 0.95,
+                       method: Method = "percentile", reps: int = 2000, seed: Seed = 0) -> Interval:
+    """The estimator over the runs (all tasks together) and its bootstrap confidence interval:
+    the stratified percentile interval (rliable's) or BCa (one task only)."""
+    if not 0 < level < 1:
+        raise ValueError("level must be in (0, 1)")
+    x = _runs_by_tasks(scores)
+    if x.size == 0:
+        return Interval(None, None, None)
+    estimate = float(ESTIMATORS[estimator](x.ravel()))
+    boot = bootstrap_distribution(x, estimator, reps, seed)
+    if np.ptp(boot) == 0:
+        return Interval(estimate, estimate, estimate)
+    levels = ((1 - level) / 2, (1 + level) / 2)
+    if method == "bca":
+        if x.shape[1] != 1:
+            raise ValueError("BCa is defined here for one task's runs")
+        levels = _bca_levels(x[:, 0], estimate, boot, estimator, level) or levels
+    return Interval(estimate, *_quantiles(boot, *levels))
+
+
+def _improvement(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """P(X > Y) + P(X = Y) / 2 over the last two axes' runs (…, runs, tasks), tasks averaged."""
+    gt = (x[..., :, None, :] > y[..., None, :, :]).mean(axis=(-3, -2))
+    eq = (x[..., :, None, :] == y[..., None, :, :]).mean(axis=(-3, -2))
+    return np.asarray((gt + eq / 2).mean(axis=-1))
+
+
+def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray) -> float | None:
+    """P(X > Y), ties counted half (the Mann–Whitney U over nx·ny), averaged over tasks: the
+    chance that a run of X beats a run of Y; None when either has no runs."""
+    a, b = _runs_by_tasks(x), _runs_by_tasks(y)
+    if a.size == 0 or b.size == 0:
+        return None
+    return float(_improvement(a, b))
+
+
+def improvement_interval(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, level: float = 0.95,
+                         reps: int = 2000, seed: Seed = 0) -> Interval:
+    """P(X > Y) and its percentile interval, X's and Y's runs resampled independently."""
+    a, b = _runs_by_tasks(x), _runs_by_tasks(y)
+    if a.size == 0 or b.size == 0:
+        return Interval(None, None, None)
+    rng = np.random.default_rng(seed)
+    estimate = float(_improvement(a, b))
+    ra = _resample(a, reps, rng).reshape(reps, a.shape[1], -1).transpose(0, 2, 1)
+    rb = _resample(b, reps, rng).reshape(reps, b.shape[1], -1).transpose(0, 2, 1)
+    boot = _improvement(ra, rb)
+    return Interval(estimate, *_quantiles(boot, (1 - level) / 2, (1 + level) / 2))
+
+
+def thresholds(samples: Sequence[np.ndarray], points: int = 101) -> list[float]:
+    """Evenly spaced thresholds from the lowest score to the highest of all the samples."""
+    values = [np.asarray(s, dtype=np.float64).ravel() for s in samples]
+    values = [v for v in values if len(v)]
+    if not values:
+        return []
+    lo, hi = min(float(v.min()) for v in values), max(float(v.max()) for v in values)
+    return [lo] if lo == hi else np.linspace(lo, hi, points).tolist()
+
+
+def performance_profile(scores: Sequence[float] | np.ndarray, taus: Sequence[float], level: float = 0.95,
+                        reps: int = 2000, seed: Seed = 0) -> Profile:
+    """The fraction of runs scoring above each threshold (rliable's run-score distribution),
+    with its stratified percentile band."""
+    x = _runs_by_tasks(scores)
+    t = np.asarray(taus, dtype=np.float64)
+    if x.size == 0:
+        nothing: list[float | None] = [None] * len(t)
+        return Profile(t.tolist(), nothing, nothing, nothing)
+    fraction = (x.ravel()[:, None] > t).mean(axis=0)
+    boot = (_resample(x, reps, np.random.default_rng(seed))[:, :, None] > t).mean(axis=1)
+    low, high = np.quantile(boot, [(1 - level) / 2, (1 + level) / 2], axis=0)
+    return Profile(t.tolist(), fraction.tolist(), low.tolist(), high.tolist())
+
+
+def _best_of(configs: Sequence[np.ndarray], estimator: Estimator, reps: int,
+             rng: np.random.Generator) -> tuple[float, np.ndarray] | None:
+    """The best configuration's estimate, and the best of them in each resample (None if none ran)."""
+    ran = [_runs_by_tasks(c) for c in configs if np.size(c)]
+    if not ran:
+        return None
+    estimate = max(float(ESTIMATORS[estimator](c.ravel())) for c in ran)
+    return estimate, np.max([ESTIMATORS[estimator](_resample(c, reps, rng), axis=-1) for c in ran], axis=0)
+
+
+def sensitivity(groups: Sequence[Sequence[np.ndarray]], estimator: Estimator = "mean", level: float = 0.95,
+                reps: int = 2000, seed: Seed = 0) -> Sensitivity:
+    """A parameter's effect: for each of its values (a group of the configurations that have it),
+    the best configuration's estimate, and max − min of those across the values; intervals by
+    resampling every configuration's runs, the best chosen again in every resample (a spread
+    needs two values that ran)."""
+    rng = np.random.default_rng(seed)
+    bests = [_best_of(configs, estimator, reps, rng) for configs in groups]
+    levels = ((1 - level) / 2, (1 + level) / 2)
+    values = [Interval(b[0], *_quantiles(b[1], *levels)) if b else Interval(None, None, None) for b in bests]
+    known = [b for b in bests if b]
+    if len(known) < 2:
+        return Sensitivity(values, Interval(None, None, None))
+    boots = np.array([boot for _, boot in known])
+    spread = max(e for e, _ in known) - min(e for e, _ in known)
+    return Sensitivity(values, Interval(spread, *_quantiles(boots.max(axis=0) - boots.min(axis=0), *levels)))
