@@ -16,6 +16,8 @@ class Settings(BaseSettings):
     max_trials: int = Field(200_000, gt=0, description="the most trials one sweep may have")
     max_table_configs: int = Field(500, gt=1, description="the most configurations a whole significance "
                                    "table is computed for (124,750 pairs); past it, ask for ?top= or ?configs=")
+    bootstrap_reps: int = Field(2000, ge=100, le=100_000, description="resamples behind every bootstrap "
+                                "interval the service answers (intervals, improvement, profiles, sensitivity)")
     db_pool_size: int = Field(10, gt=0, description="database connections the API keeps (as many again "
                               "when busy)")
     db_busy_seconds: float = Field(5.0, gt=0, description="SQLite: how long an API write waits for another "

@@ -7,7 +7,7 @@ from fastapi import FastAPI
 
 from service.api.errors import install_handlers
 from service.api.guard import BodyGuard
-from service.api.routes import dashboard, docs, envs, health, sweeps
+from service.api.routes import dashboard, docs, envs, estimates, health, sweeps
 from service.settings import Settings, get_settings
 from service.store.aggregates import AggregateCache
 from service.store.engine import Store
@@ -43,6 +43,7 @@ def create_app(settings: Settings | None = None, on_start: Callable[[FastAPI], N
     app.add_middleware(BodyGuard)
     app.include_router(health.router)
     app.include_router(sweeps.router)
+    app.include_router(estimates.router)
     app.include_router(envs.router)
     app.include_router(docs.router)
     app.include_router(dashboard.router)

@@ -10,16 +10,18 @@ concurrent readers did to it). The dependencies here are coroutines: none of the
 import secrets
 from collections.abc import Callable
 from contextlib import AbstractContextManager
-from typing import Annotated, TypeVar
+from typing import Annotated, Any, Literal, TypeVar
 
 import anyio
 from fastapi import Depends, Path, Query, Request
 from sqlalchemy.orm import Session
 
+from service.api.errors import error_responses
 from service.errors import Unauthorized
 from service.settings import Settings
 from service.store.aggregates import AggregateCache
 from service.store.engine import Store
+from service.store.pages import get_sweep
 
 MAX_ID = 2**62
 MAX_PAGE = 10_000
@@ -66,6 +68,34 @@ SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
 SweepId = Annotated[int, Path(ge=1, le=MAX_ID, description="a sweep's id")]
 Limit = Annotated[int, Query(ge=1, le=MAX_PAGE, description="the most items of this page")]
 After = Annotated[int, Query(ge=0, le=MAX_ID, description="the last id of the previous page (its `next`)")]
+CONFIG_IDS = r"^[1-9]\d{0,17}(,[1-9]\d{0,17})*$"
+ConfigIds = Annotated[str | None, Query(
+    pattern=CONFIG_IDS, max_length=4000,
+    description="only these configurations of the sweep (ids, comma-separated): a large sweep's whole answer "
+    "is big (curves) or grows with the square of its configurations (significance)")]
+SomeConfigIds = Annotated[str, Query(pattern=CONFIG_IDS, max_length=4000,
+                                     description="configurations of the sweep (ids, comma-separated)")]
+Level = Annotated[float, Query(gt=0, lt=1, description="confidence level of the bootstrap intervals, e.g. 0.95")]
+Estimator = Literal["mean", "iqm"]
+Method = Literal["percentile", "bca"]
+PROFILE_POINTS = 101  # thresholds of a performance profile unless asked otherwise
+READ = error_responses(422)
+READ_ONE = error_responses(404, 422)
+
+
+def config_ids(configs: str | None) -> tuple[int, ...] | None:
+    return tuple(sorted({int(c) for c in configs.split(",")})) if configs else None
+
+
+def aggregate(cache: AggregateCache, key: tuple[Any, ...], sweep_ids: tuple[int, ...],
+              compute: Callable[[Session], Any]) -> Callable[[Session], Any]:
+    """The work of an aggregate's route: the sweeps exist, then the cached or computed value."""
+    def work(session: Session) -> Any:
+        for sid in sweep_ids:
+            get_sweep(session, sid)
+        return cache.get(session, key, sweep_ids, lambda: compute(session))
+
+    return work
 
 
 def _check_token(request: Request, settings: Settings) -> None:

@@ -74,6 +74,15 @@ class TrialList(BaseModel):
     next: int | None = Field(description="pass as ?after= for the next page; null on the last page")
 
 
+class IntervalOut(BaseModel):
+    """An estimate and its bootstrap confidence interval (all null for no values; low = high =
+    estimate where no resample can differ, e.g. a constant sample)."""
+
+    estimate: float | None
+    low: float | None
+    high: float | None
+
+
 class ConfigSummary(BaseModel):
     config_id: int
     params: dict[str, Any]
@@ -83,10 +92,21 @@ class ConfigSummary(BaseModel):
     se: float | None
     events_mean: float | None
     events_se: float | None
+    ci: IntervalOut | None = Field(None, description="with ?ci=: the estimator's (?estimator=) value over the "
+                                   "seeds and its bootstrap interval")
+
+
+class IntervalSettings(BaseModel):
+    level: float = Field(description="the intervals' confidence level (?ci=)")
+    estimator: Literal["mean", "iqm"] = Field(description="mean, or the interquartile mean (the middle half)")
+    method: Literal["percentile", "bca"] = Field(description="percentile (rliable's) or BCa bootstrap")
+    reps: int = Field(description="resamples of the seeds (MLSWEEP_BOOTSTRAP_REPS); each configuration's "
+                      "draws are seeded by its id, so an interval is the same at every call")
 
 
 class Results(BaseModel):
     configs: list[ConfigSummary]
+    ci: IntervalSettings | None = Field(None, description="how the intervals were computed; null without ?ci=")
 
 
 class SignificanceRow(BaseModel):
@@ -108,6 +128,11 @@ class SignificanceRow(BaseModel):
     significant: bool
     p_holm: float = Field(description="p_value adjusted by Holm's step-down method over the rows of this table")
     significant_holm: bool = Field(description="p_holm < alpha")
+    p_bh: float = Field(description="p_value adjusted by Benjamini and Hochberg's method (the false discovery "
+                        "rate) over the rows of this table")
+    significant_bh: bool = Field(description="p_bh < alpha")
+    p_improvement: float | None = Field(description="P(a run of a returns more than one of b), ties counted "
+                                        "half; null if either has no done trial")
 
 
 class Significance(BaseModel):
@@ -115,11 +140,68 @@ class Significance(BaseModel):
     rows: list[SignificanceRow]
 
 
+class Improvement(BaseModel):
+    """The probability of improvement (Agarwal et al. 2021): how likely a run of a beats one of b."""
+
+    a: int
+    b: int
+    n_a: int
+    n_b: int
+    level: float
+    probability: float | None = Field(description="P(X_a > X_b) + P(X_a = X_b) / 2 over the done trials")
+    low: float | None = Field(description="its bootstrap interval (a's and b's seeds resampled independently)")
+    high: float | None
+
+
+class Profile(BaseModel):
+    config_id: int
+    params: dict[str, Any]
+    n: int
+    fraction: list[float | None] = Field(description="the fraction of its runs returning more than each threshold")
+    low: list[float | None] = Field(description="the bootstrap band of that fraction, threshold by threshold")
+    high: list[float | None]
+
+
+class Profiles(BaseModel):
+    """Performance profiles (Agarwal et al. 2021): a run-score distribution per configuration."""
+
+    level: float
+    thresholds: list[float]
+    profiles: list[Profile]
+
+
 class Comparison(BaseModel):
     alpha: float
     sweeps: list[int]
     rows: list[SignificanceRow]
     best: SignificanceRow | None
+    best_improvement: Improvement | None = Field(description="the best of A against the best of B, with its "
+                                                 "interval (?ci=)")
+    profiles: Profiles | None = Field(description="the performance profiles of the two best configurations")
+
+
+class SensitivityValue(BaseModel):
+    value: Any
+    config_id: int | None = Field(description="the best configuration having this value (the other parameters "
+                                  "tuned); null if none has run")
+    estimate: float | None
+    low: float | None
+    high: float | None
+
+
+class SensitivityParameter(BaseModel):
+    name: str
+    values: list[SensitivityValue]
+    spread: IntervalOut = Field(description="the highest best minus the lowest, across the values, with its "
+                                "interval (every configuration's seeds resampled and the best chosen again)")
+
+
+class Sensitivity(BaseModel):
+    """How much the result depends on each swept parameter (Patterson et al. 2024)."""
+
+    estimator: Literal["mean", "iqm"]
+    level: float
+    parameters: list[SensitivityParameter]
 
 
 class Curve(BaseModel):

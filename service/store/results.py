@@ -2,6 +2,7 @@
 (within a sweep and between two), best configurations, learning curves."""
 
 from dataclasses import asdict, dataclass
+from itertools import combinations
 from typing import Any
 
 import numpy as np
@@ -39,26 +40,37 @@ def sweep_samples(*, session: Session, sweep_id: int) -> list[ConfigSamples]:
                           np.array(by_config[cid][1], dtype=float)) for cid, params in configs]
 
 
-def summaries(*, session: Session, sweep_id: int) -> list[dict[str, Any]]:
+def summarize(samples: list[ConfigSamples]) -> list[dict[str, Any]]:
+    """Each configuration's n, mean, sd and standard error of its returns, and of its events."""
     out = []
-    for s in sweep_samples(session=session, sweep_id=sweep_id):
+    for s in samples:
         r, e = stats.summarize(s.returns), stats.summarize(s.events)
         out.append({"config_id": s.config_id, "params": s.params, "n": r.n, "mean": r.mean, "sd": r.sd,
                     "se": r.se, "events_mean": e.mean, "events_se": e.se})
     return out
 
 
-def _row(a: int, b: int, c: stats.Comparison) -> dict[str, Any]:
-    row = {"a": a, "b": b}
+def summaries(*, session: Session, sweep_id: int) -> list[dict[str, Any]]:
+    return summarize(sweep_samples(session=session, sweep_id=sweep_id))
+
+
+def _row(a: int, b: int, x: np.ndarray, y: np.ndarray, alpha: float) -> dict[str, Any]:
+    """The thesis' test of a against b, and P(a run of a beats one of b)."""
+    c = stats.compare(x, y, alpha)
+    row: dict[str, Any] = {"a": a, "b": b}
     row.update({k: v for k, v in asdict(c).items() if k not in ("n_a", "n_b")})
     row["n_a"], row["n_b"] = c.n_a, c.n_b
+    row["p_improvement"] = stats.probability_of_improvement(x, y)
     return row
 
 
-def _with_holm(rows: list[dict[str, Any]], alpha: float) -> list[dict[str, Any]]:
-    """Each row with its p-value Holm-adjusted over the whole table (the family)."""
-    for row, p in zip(rows, stats.holm([r["p_value"] for r in rows]), strict=True):
-        row["p_holm"], row["significant_holm"] = p, p < alpha
+def _adjusted(rows: list[dict[str, Any]], alpha: float) -> list[dict[str, Any]]:
+    """Each row with its p-value adjusted over the whole table (the family): Holm's, and
+    Benjamini–Hochberg's."""
+    p = [r["p_value"] for r in rows]
+    for row, holm, bh in zip(rows, stats.holm(p), stats.benjamini_hochberg(p), strict=True):
+        row["p_holm"], row["significant_holm"] = holm, holm < alpha
+        row["p_bh"], row["significant_bh"] = bh, bh < alpha
     return rows
 
 
@@ -69,7 +81,7 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
     among them (grid order), or of the ``top`` by mean (best first; unrun ones never)."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     if configs is not None:
-        _check_known(configs, {s.config_id for s in samples}, sweep_id)
+        check_known(configs, {s.config_id for s in samples}, sweep_id)
         wanted = set(configs)
         samples = [s for s in samples if s.config_id in wanted]
     elif top is not None:
@@ -81,19 +93,19 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
             f"sweep {sweep_id} has {len(samples):,} configurations, {pairs:,} pairs: ask for the best k with "
             f"?top=k, or for some with ?configs=ID,... (a whole table is computed up to {max_configs:,})",
             [{"loc": ["query", "top"], "msg": "needed for a sweep this large", "type": "too_large"}])
-    data = {s.config_id: s.returns for s in samples}
-    return _with_holm([_row(a, b, c) for a, b, c in stats.significance_table(data, alpha)], alpha)
+    return _adjusted([_row(x.config_id, y.config_id, x.returns, y.returns, alpha)
+                      for x, y in combinations(samples, 2)], alpha)
 
 
 def compare_sweeps(*, session: Session, sweep_a: int, sweep_b: int, alpha: float = 0.05) -> dict[str, Any]:
     """Every configuration of one sweep against every one of the other, and best against best."""
     a = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_a)}
     b = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_b)}
-    rows = _with_holm([_row(ka, kb, stats.compare(a[ka], b[kb], alpha)) for ka in a for kb in b], alpha)
+    rows = _adjusted([_row(ka, kb, a[ka], b[kb], alpha) for ka in a for kb in b], alpha)
     best = None
     if any(len(v) for v in a.values()) and any(len(v) for v in b.values()):
         ba, bb = stats.best(a), stats.best(b)
-        best = _with_holm([_row(ba, bb, stats.compare(a[ba], b[bb], alpha))], alpha)[0]
+        best = _adjusted([_row(ba, bb, a[ba], b[bb], alpha)], alpha)[0]
     return {"alpha": alpha, "rows": rows, "best": best}
 
 
@@ -106,7 +118,7 @@ def curves(*, session: Session, sweep_id: int, configs: tuple[int, ...] | None =
         query = query.where(Config.id.in_(configs))
     chosen = session.execute(query).all()
     if configs is not None:
-        _check_known(configs, {cid for cid, _ in chosen}, sweep_id)
+        check_known(configs, {cid for cid, _ in chosen}, sweep_id)
     trials = (select(Trial.config_id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
               .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done))
     if configs is not None:
@@ -122,7 +134,7 @@ def curves(*, session: Session, sweep_id: int, configs: tuple[int, ...] | None =
     return out
 
 
-def _check_known(asked: tuple[int, ...], known: set[int], sweep_id: int) -> None:
+def check_known(asked: tuple[int, ...], known: set[int], sweep_id: int) -> None:
     """A 404 naming the asked-for configurations that are not the sweep's."""
     if unknown := sorted(set(asked) - known):
         raise NotFound(f"configurations {unknown} not found in sweep {sweep_id}",

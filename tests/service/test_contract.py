@@ -4,8 +4,8 @@ every phase (examples, coverage, fuzzing, stateful), and the run has no failure.
 One allowance, and it is checked rather than waved through: a request the schema admits may
 be refused with 422 only for a rule between values that JSON Schema cannot say (``curve_points``
 over ``steps``, too many trials, a parameter both fixed and swept, ``low_x`` not below
-``high_x``); the service marks those errors ``spec.relation``, and any other 422 of a
-schema-valid spec is a failure (``relations_only``).
+``high_x``; a profile's ``low`` above its ``high``); the service marks those errors
+``spec.relation``, and any other 422 of a schema-valid request is a failure (``relations_only``).
 """
 
 import schemathesis
@@ -16,31 +16,32 @@ from schemathesis.engine import Status, events, from_schema
 from service.api.app import create_app
 from service.settings import Settings
 
+# schemathesis' own list, and 422: a 422 of a schema-valid request is judged by relations_only
+WITH_RELATIONS = {"checks": {"positive_data_acceptance": {
+    "expected-statuses": ["2xx", "3xx", "401", "403", "404", "409", "429", "5xx", "422"]}}}
+RELATED = {("POST", "/sweeps"), ("GET", "/sweeps/{sweep_id}/profile")}
 RUN = {
     "seed": 20261216,
     "checks": {"enabled": True},
     "generation": {"max-examples": 25},
     "phases": {"stateful": {"max-steps": 6}},
-    "operations": [{
-        "include-path-regex": "^/sweeps$", "include-method": "POST",
-        # schemathesis' own list, and 422: a 422 of a schema-valid spec is judged by relations_only
-        "checks": {"positive_data_acceptance": {
-            "expected-statuses": ["2xx", "3xx", "401", "403", "404", "409", "429", "5xx", "422"]}},
-    }],
+    "operations": [{"include-path-regex": "^/sweeps$", "include-method": "POST", **WITH_RELATIONS},
+                   {"include-path-regex": "^/sweeps/{sweep_id}/profile$", "include-method": "GET",
+                    **WITH_RELATIONS}],
 }
 
 
 @schemathesis.check
 def relations_only(ctx, response, case):
-    """A schema-valid sweep refused with 422 names only relations between values."""
+    """A schema-valid request refused with 422 names only relations between values."""
     meta = case.meta
-    if (case.operation.method.upper(), case.operation.path) != ("POST", "/sweeps") or meta is None \
+    if (case.operation.method.upper(), case.operation.path) not in RELATED or meta is None \
             or not meta.generation.mode.is_positive or response.status_code != 422:
         return None
     errors = response.json().get("errors") or [{"type": "none"}]
     kinds = {e.get("type") for e in errors}
     if kinds != {"spec.relation"}:
-        raise AssertionError(f"a schema-valid spec was refused for {kinds}: {response.json()['detail']}")
+        raise AssertionError(f"a schema-valid request was refused for {kinds}: {response.json()['detail']}")
     return None
 
 

@@ -2,7 +2,7 @@
 
 import csv
 import io
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from typing import Annotated, Any, Literal
 
 import anyio
@@ -11,14 +11,23 @@ from fastapi.responses import StreamingResponse
 from sqlalchemy.orm import Session
 
 from service.api.deps import (
+    PROFILE_POINTS,
+    READ,
+    READ_ONE,
     After,
     CacheDep,
+    ConfigIds,
+    Estimator,
+    Level,
     Limit,
+    Method,
     ReadAuth,
     SettingsDep,
     StoreDep,
     SweepId,
     WriteAuth,
+    aggregate,
+    config_ids,
     reading,
     writing,
 )
@@ -27,6 +36,7 @@ from service.api.schemas import (
     Comparison,
     Created,
     Curves,
+    IntervalSettings,
     Results,
     Significance,
     Status,
@@ -35,8 +45,7 @@ from service.api.schemas import (
     TrialList,
     TrialOut,
 )
-from service.store import pages, queue, results
-from service.store.aggregates import AggregateCache
+from service.store import estimates, pages, queue, results
 from service.store.engine import Store
 from service.store.models import Trial
 from service.store.pages import get_sweep
@@ -44,8 +53,6 @@ from service.store.specs import SweepSpec, expand
 
 router = APIRouter(tags=["sweeps"], dependencies=[ReadAuth])
 Alpha = Annotated[float, Query(gt=0, lt=1, description="significance level")]
-READ = error_responses(422)
-READ_ONE = error_responses(404, 422)
 PAGE_DEFAULT = 1000
 
 
@@ -136,32 +143,23 @@ def _csv(store: Store, sweep_id: int, params: dict[int, dict[str, Any]]) -> Iter
     yield out.getvalue()
 
 
-def _aggregate(cache: AggregateCache, key: tuple[Any, ...], sweep_ids: tuple[int, ...],
-               compute: Callable[[Session], Any]) -> Callable[[Session], Any]:
-    """The work of an aggregate's route: the sweeps exist, then the cached or computed value."""
-    def work(session: Session) -> Any:
-        for sid in sweep_ids:
-            get_sweep(session, sid)
-        return cache.get(session, key, sweep_ids, lambda: compute(session))
-
-    return work
-
-
 @router.get("/sweeps/{sweep_id}/results", response_model=Results, responses=READ_ONE)
-async def sweep_results(request: Request, sweep_id: SweepId, cache: CacheDep) -> Results:
-    configs = await reading(request, _aggregate(cache, ("results", sweep_id), (sweep_id,),
-                                                lambda s: results.summaries(session=s, sweep_id=sweep_id)))
-    return Results(configs=configs)
-
-
-ConfigIds = Annotated[str | None, Query(
-    pattern=r"^[1-9]\d{0,17}(,[1-9]\d{0,17})*$", max_length=4000,
-    description="only these configurations of the sweep (ids, comma-separated): a large sweep's whole answer "
-    "is big (curves) or grows with the square of its configurations (significance)")]
-
-
-def _config_ids(configs: str | None) -> tuple[int, ...] | None:
-    return tuple(sorted({int(c) for c in configs.split(",")})) if configs else None
+async def sweep_results(request: Request, sweep_id: SweepId, cache: CacheDep, settings: SettingsDep,
+                        ci: Level | None = None,
+                        estimator: Annotated[Estimator, Query(description="with ci: the estimate whose interval "
+                                                              "is given")] = "mean",
+                        method: Annotated[Method, Query(description="with ci: the bootstrap interval's kind")]
+                        = "percentile") -> Results:
+    if ci is None:
+        configs = await reading(request, aggregate(cache, ("results", sweep_id), (sweep_id,),
+                                                   lambda s: results.summaries(session=s, sweep_id=sweep_id)))
+        return Results(configs=configs)
+    reps = settings.bootstrap_reps
+    configs = await reading(request, aggregate(
+        cache, ("results", sweep_id, ci, estimator, method, reps), (sweep_id,),
+        lambda s: estimates.summaries(session=s, sweep_id=sweep_id, estimator=estimator, level=ci, method=method,
+                                      reps=reps, max_configs=settings.max_table_configs)))
+    return Results(configs=configs, ci=IntervalSettings(level=ci, estimator=estimator, method=method, reps=reps))
 
 
 @router.get("/sweeps/{sweep_id}/significance", response_model=Significance, responses=READ_ONE)
@@ -171,8 +169,8 @@ async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDe
                                  "only the pairs among the k configurations with the highest mean, best first "
                                  "(a sweep of more than MLSWEEP_MAX_TABLE_CONFIGS needs this or configs)"))] = None,
                              ) -> Significance:
-    chosen = _config_ids(configs)
-    rows = await reading(request, _aggregate(
+    chosen = config_ids(configs)
+    rows = await reading(request, aggregate(
         cache, ("significance", sweep_id, alpha, chosen, None if chosen else top), (sweep_id,),
         lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha, configs=chosen, top=top,
                                        max_configs=settings.max_table_configs)))
@@ -181,8 +179,8 @@ async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDe
 
 @router.get("/sweeps/{sweep_id}/curves", response_model=Curves, responses=READ_ONE)
 async def sweep_curves(request: Request, sweep_id: SweepId, cache: CacheDep, configs: ConfigIds = None) -> Curves:
-    chosen = _config_ids(configs)
-    curves = await reading(request, _aggregate(
+    chosen = config_ids(configs)
+    curves = await reading(request, aggregate(
         cache, ("curves", sweep_id, chosen), (sweep_id,),
         lambda s: results.curves(session=s, sweep_id=sweep_id, configs=chosen)))
     return Curves(curves=curves)
@@ -192,9 +190,14 @@ async def sweep_curves(request: Request, sweep_id: SweepId, cache: CacheDep, con
 async def compare(request: Request, cache: CacheDep,
                   sweeps: Annotated[str, Query(pattern=r"^[1-9]\d{0,17},[1-9]\d{0,17}$",
                                                description="two sweep ids: A,B")],
-                  alpha: Alpha = 0.05) -> Comparison:
+                  settings: SettingsDep, alpha: Alpha = 0.05, ci: Level = 0.95) -> Comparison:
     a, b = (int(x) for x in sweeps.split(","))
-    out = await reading(request, _aggregate(
-        cache, ("compare", a, b, alpha), (a, b),
-        lambda s: results.compare_sweeps(session=s, sweep_a=a, sweep_b=b, alpha=alpha)))
-    return Comparison(alpha=alpha, sweeps=[a, b], rows=out["rows"], best=out["best"])
+    reps = settings.bootstrap_reps
+
+    def both(s: Session) -> dict[str, Any]:
+        return {**results.compare_sweeps(session=s, sweep_a=a, sweep_b=b, alpha=alpha),
+                **estimates.best_against_best(session=s, sweep_a=a, sweep_b=b, level=ci, reps=reps,
+                                              points=PROFILE_POINTS)}
+
+    out = await reading(request, aggregate(cache, ("compare", a, b, alpha, ci, reps), (a, b), both))
+    return Comparison(sweeps=[a, b], **out)
