@@ -221,6 +221,8 @@ class Health(BaseModel):
     database: str
     token_for_writes: bool = Field(description="writes need 'Authorization: Bearer <token>'")
     token_for_reads: bool = Field(description="reads need it too")
+    max_table_configs: int = Field(description="the most configurations a whole-sweep table is computed for "
+                                   "(significance, intervals, sensitivity; MLSWEEP_MAX_TABLE_CONFIGS)")
 
 
 class ParameterOut(BaseModel):

@@ -80,6 +80,29 @@ def test_a_running_sweep_moves_on_the_sweeps_page_and_its_page_shows_the_api_num
     text = page.locator("#results-table tbody tr.best td.mean").inner_text().split(" ± ")[0]
     assert math.isclose(float(text.replace(",", "")), shown[best][0], rel_tol=1e-3, abs_tol=1e-3)
 
+    # the intervals are the API's, of the mean and, chosen, of the IQM
+    for estimator in ("mean", "iqm"):
+        if estimator == "iqm":
+            page.locator("#estimator").select_option("iqm")
+        api = {c["config_id"]: c["ci"] for c in httpx.get(
+            f"{url}/sweeps/{sweep_id}/results?ci=0.95&estimator={estimator}", timeout=30).json()["configs"]}
+
+        def cis():
+            return {int(tr.get_attribute("data-config")): {k: float(tr.locator("td.ci").get_attribute(f"data-{k}"))
+                                                           for k in ("estimate", "low", "high")}
+                    for tr in page.locator("#results-table tbody tr").all()
+                    if tr.locator("td.ci").get_attribute("data-low") not in (None, "")}
+
+        wait_until(f"the {estimator} intervals", lambda: cis() == api, timeout=30)  # noqa: B023 - waited here
+        assert all(c["low"] < c["high"] for c in api.values())
+    # the sensitivity summary: a row per swept parameter, the API's spread
+    sens = httpx.get(f"{url}/sweeps/{sweep_id}/sensitivity?ci=0.95", timeout=30).json()["parameters"]
+    expect(page.locator("#sensitivity-table tbody tr")).to_have_count(2)
+    for p in sens:
+        cell = page.locator(f"#sensitivity-table tr[data-parameter='{p['name']}'] td.spread")
+        assert float(cell.get_attribute("data-low")) == p["spread"]["low"]
+        assert float(cell.get_attribute("data-high")) == p["spread"]["high"]
+
     # the plots: one sensitivity line per alpha_theta, a curve per chosen configuration, a 4 x 4 matrix
     wait_until("the plots are drawn", lambda: page.evaluate(
         "() => ['sensitivity', 'curves', 'significance'].every(id => (document.getElementById(id).data || []).length)"),
@@ -172,6 +195,17 @@ def test_compare_and_submit(service, watched):
     assert page.locator("#best-vs-best tbody td").nth(1).inner_text() == \
         f"{expected['best']['a']} / {expected['best']['b']}"
     expect(page.locator("#setting-by-setting tbody tr")).to_have_count(4)  # the same 4 settings of the grid
+    # the probability of improvement of best against best, and the two best's profiles, as the API's
+    shown = page.locator("#best-improvement")
+    assert [float(shown.get_attribute(f"data-{k}")) for k in ("probability", "low", "high")] == \
+        [expected["best_improvement"][k] for k in ("probability", "low", "high")]
+    wait_until("the profiles are drawn", lambda: page.evaluate(
+        "() => (document.getElementById('profiles').data || []).length") == 6, timeout=30)
+    drawn = page.evaluate("() => document.getElementById('profiles').data.filter(t => t.meta.role === 'profile')"
+                          ".map(t => [t.meta.config, t.y])")
+    assert drawn == [[p["config_id"], p["fraction"]] for p in expected["profiles"]["profiles"]]
+    improvements = page.locator("#setting-by-setting td.improvement").all_inner_texts()
+    assert len(improvements) == 4 and all(0 <= float(v) <= 1 for v in improvements)
 
     # submit: a YAML spec with the token; then a spec the API refuses, its errors item by item
     page.goto(f"{url}/#/submit")

@@ -18,6 +18,7 @@ async def health(request: Request, settings: SettingsDep) -> Health:
         session.execute(text("SELECT 1"))
         writes = settings.api_token is not None
         return Health(status="ok", database=session.get_bind().dialect.name, token_for_writes=writes,
-                      token_for_reads=writes and settings.token_for_reads)
+                      token_for_reads=writes and settings.token_for_reads,
+                      max_table_configs=settings.max_table_configs)
 
     return await reading(request, check)

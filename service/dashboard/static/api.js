@@ -3,7 +3,7 @@
 import { fill, h } from "./dom.js";
 
 const TOKEN_KEY = "mlsweep-token";
-let needs = null; // a promise of GET /health's answer: which requests need the token
+let needs = null; // a promise of GET /health's answer: which requests need the token, the table limit
 
 export class ApiError extends Error {
   constructor(status, body) {
@@ -16,9 +16,15 @@ export class ApiError extends Error {
 function tokenRules() {
   if (needs === null) { // one request, however many calls wait for it
     needs = fetch("/health").then((r) => r.json()).then((body) => (
-      { writes: Boolean(body.token_for_writes), reads: Boolean(body.token_for_reads) }));
+      { writes: Boolean(body.token_for_writes), reads: Boolean(body.token_for_reads),
+        maxTable: Number(body.max_table_configs) }));
   }
   return needs;
+}
+
+/** The most configurations the service computes a whole-sweep table for (significance, intervals). */
+export async function maxTableConfigs() {
+  return (await tokenRules()).maxTable;
 }
 
 function askToken(why) {

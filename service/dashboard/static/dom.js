@@ -42,6 +42,11 @@ export function meanSe(mean, se) {
   return mean === null || mean === undefined ? "–" : `${num(mean)} ± ${num(se, 2)}`;
 }
 
+/** "[-231.4, -198.2]": an interval; "–" when there is none. */
+export function interval(low, high) {
+  return low === null || low === undefined ? "–" : `[${num(low)}, ${num(high)}]`;
+}
+
 /** "3 h 5 min", "42 s". */
 export function duration(seconds) {
   if (!Number.isFinite(seconds) || seconds < 0) return "–";

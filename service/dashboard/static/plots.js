@@ -69,6 +69,28 @@ export function curves(el, chosen, steps, names) {
   return Plotly.react(el, traces, layout, CONFIG);
 }
 
+/** Performance profiles: the fraction of runs above each threshold, with its bootstrap band. */
+export function profiles(el, answer, names) {
+  const traces = [];
+  answer.profiles.forEach((p, i) => {
+    const color = PALETTE[i % PALETTE.length];
+    const x = answer.thresholds;
+    traces.push({ type: "scatter", mode: "lines", x, y: p.high, line: { width: 0 }, hoverinfo: "skip",
+                  showlegend: false, meta: { role: "band" } });
+    traces.push({ type: "scatter", mode: "lines", x, y: p.low, line: { width: 0 }, fill: "tonexty",
+                  fillcolor: color + "33", hoverinfo: "skip", showlegend: false, meta: { role: "band" } });
+    traces.push({ type: "scatter", mode: "lines", x, y: p.fraction, line: { color, width: 2, shape: "hv" },
+                  name: plain(`${names[i] ?? ""} (config ${p.config_id}, n ${p.n})`),
+                  meta: { role: "profile", config: p.config_id },
+                  hovertemplate: "return > %{x:.4g}: %{y:.2f} of the runs<extra></extra>" });
+  });
+  const layout = { ...LAYOUT, title: { text: `Fraction of runs above each return (${answer.level * 100}% bands)`,
+                                       font: { size: 14 } },
+                   xaxis: { title: { text: "total return" } }, yaxis: { title: { text: "fraction of runs" }, range: [0, 1.02] },
+                   legend: { orientation: "h", y: -0.25 } };
+  return Plotly.react(el, traces, layout, CONFIG);
+}
+
 /** The pairwise significance matrix: a heat map of p-values, significant pairs in red. */
 export function significance(el, ids, rows, alpha, holm, labels) {
   const at = new Map(ids.map((id, i) => [id, i]));

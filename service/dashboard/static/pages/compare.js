@@ -1,7 +1,9 @@
 // Two sweeps side by side: setting by setting (the same values of the parameters either
-// sweep varies) and best against best, as GET /compare serves them.
+// sweep varies) and best against best, with the probability of improvement and the two best
+// configurations' performance profiles, as GET /compare serves them.
 import { get } from "../api.js";
-import { fill, h, label, num, sweptNames } from "../dom.js";
+import { fill, h, interval, label, num, sweptNames } from "../dom.js";
+import * as plots from "../plots.js";
 
 export async function render(main, params) {
   const { sweeps } = await get("/sweeps?limit=1000");
@@ -29,18 +31,27 @@ export async function render(main, params) {
     h("td", { class: "num" }, `${r.a} / ${r.b}`),
     h("td", { class: "num" }, num(r.mean_a)), h("td", { class: "num" }, num(r.mean_b)),
     h("td", {}, r.test), h("td", { class: "num" }, num(r.p_value)),
-    h("td", {}, r.significant ? (r.mean_a > r.mean_b ? "A better" : "B better") : "not different"));
-  const head = h("thead", {}, h("tr", {}, ["setting", "configs A / B", "mean A", "mean B", "test", "p", `at alpha ${cmp.alpha}`]
-    .map((c) => h("th", {}, c))));
+    h("td", {}, verdict(r)), h("td", { class: "num improvement" }, num(r.p_improvement, 3)));
+  const head = h("thead", {}, h("tr", {}, ["setting", "configs A / B", "mean A", "mean B", "test", "p", `at alpha ${cmp.alpha}`,
+                                           "P(A > B)"].map((c) => h("th", {}, c))));
+  const imp = cmp.best_improvement;
+  const profiles = h("div", { class: "plot", id: "profiles" });
   fill(out,
        h("p", {}, h("b", {}, "A: "), h("a", { href: `#/sweeps/${sa.id}` }, sa.name), ` (${sa.spec.env}, ${sa.spec.algorithm})`),
        h("p", {}, h("b", {}, "B: "), h("a", { href: `#/sweeps/${sb.id}` }, sb.name), ` (${sb.spec.env}, ${sb.spec.algorithm})`),
        h("h2", {}, "Best against best"),
        cmp.best ? h("table", { id: "best-vs-best" }, head.cloneNode(true), h("tbody", {}, bestRow(cmp.best, paramsA, paramsB)))
                 : h("p", { class: "muted" }, "Needs finished trials in both."),
+       imp ? h("p", { id: "best-improvement", dataset: { probability: imp.probability, low: imp.low, high: imp.high } },
+               `P(a run of A's best beats one of B's best) = ${num(imp.probability, 3)}, `
+               + `${imp.level * 100}% interval ${interval(imp.low, imp.high)}: `
+               + (imp.low > 0.5 ? "A is better" : imp.high < 0.5 ? "B is better" : "the interval holds ½: no difference shown"))
+           : null,
+       cmp.profiles ? h("div", { class: "card" }, h("h2", {}, "Performance profiles of the two best"), profiles) : null,
        h("h2", {}, "Setting by setting"),
        same.length ? h("table", { id: "setting-by-setting" }, head, h("tbody", {}, same.map(row)))
                    : h("p", { class: "muted" }, "The two sweeps share no setting of the parameters they vary."));
+  if (cmp.profiles) plots.profiles(profiles, cmp.profiles, [`A: ${sa.name}`, `B: ${sb.name}`]);
 }
 
 function bestRow(r, paramsA, paramsB) {
@@ -51,5 +62,9 @@ function bestRow(r, paramsA, paramsB) {
     h("td", { class: "num" }, `${r.a} / ${r.b}`),
     h("td", { class: "num" }, num(r.mean_a)), h("td", { class: "num" }, num(r.mean_b)),
     h("td", {}, r.test), h("td", { class: "num" }, num(r.p_value)),
-    h("td", {}, r.significant ? (r.mean_a > r.mean_b ? "A better" : "B better") : "not different"));
+    h("td", {}, verdict(r)), h("td", { class: "num improvement" }, num(r.p_improvement, 3)));
+}
+
+function verdict(r) {
+  return r.significant ? (r.mean_a > r.mean_b ? "A better" : "B better") : "not different";
 }

@@ -1,13 +1,15 @@
-// One sweep: its progress, results table, sensitivity plot, learning curves, significance
-// matrix and failed trials; refreshed while it runs.
-import { download, get, post, showProblem } from "../api.js";
-import { duration, fill, h, label, meanSe, num, progressBar, runTime, statusBadge, sweptNames, when } from "../dom.js";
+// One sweep: its progress, results table (with bootstrap intervals), sensitivity plot and
+// summary, learning curves, significance matrix and failed trials; refreshed while it runs.
+import { download, get, maxTableConfigs, post, showProblem } from "../api.js";
+import { duration, fill, h, interval, label, meanSe, num, progressBar, runTime, statusBadge, sweptNames, when }
+  from "../dom.js";
 import * as plots from "../plots.js";
 import { busy, poll } from "../poll.js";
 
 const ROWS = 100; // results rows per page of the table
 const MATRIX = 30; // the significance matrix shows at most this many configurations (the best)
 const CURVES = 3; // curves shown at first: the best configurations
+const LEVEL = 0.95; // of every interval shown
 
 export async function render(main, params) {
   const id = Number(params.get("id"));
@@ -24,12 +26,16 @@ class SweepView {
     this.alpha = 0.05;
     this.holm = false;
     this.results = [];
+    this.estimator = "mean"; // whose interval the table shows: "mean" or "iqm"
+    this.intervals = new Map(); // config id -> {estimate, low, high}
+    this.intervalNote = "";
     this.curveData = new Map(); // config id -> its curve, for the data as it is now
     this.lastN = -1;
     this.el = {
       head: h("div", { class: "card", id: "sweep-head" }),
       table: h("div", { id: "results" }),
       sensControls: h("div", { class: "row" }), sens: h("div", { class: "plot", id: "sensitivity" }),
+      sensSummary: h("div", { id: "sensitivity-summary" }),
       curves: h("div", { class: "plot", id: "curves" }),
       sigControls: h("div", { class: "row" }), sig: h("div", { class: "plot", id: "significance" }),
       sigNote: h("p", { class: "muted" }),
@@ -38,7 +44,8 @@ class SweepView {
     fill(main, this.el.head,
          h("h2", {}, "Results"), this.el.table,
          h("div", { class: "grid2" },
-           h("div", { class: "card" }, h("h2", {}, "Sensitivity"), this.el.sensControls, this.el.sens),
+           h("div", { class: "card" }, h("h2", {}, "Sensitivity"), this.el.sensControls, this.el.sens,
+             this.el.sensSummary),
            h("div", { class: "card" }, h("h2", {}, "Learning curves"),
              h("p", { class: "muted" }, "Tick configurations in the table to add or remove their curves."),
              this.el.curves)),
@@ -59,7 +66,8 @@ class SweepView {
     if (n !== this.lastN) { // something finished: the plots and tables that depend on it
       this.lastN = n;
       this.curveData = new Map();
-      loading = Promise.all([this.loadCurves(), this.loadSignificance(), this.loadFailed()]);
+      loading = Promise.all([this.loadIntervals(), this.loadCurves(), this.loadSignificance(), this.loadFailed(),
+                             this.loadSensitivitySummary()]);
       await new Promise((resolve) => setTimeout(resolve, 0)); // their requests leave before the drawing below
     }
     this.renderTable();
@@ -128,10 +136,15 @@ class SweepView {
       onclick: () => { this.sort = { key: k, dir: this.sort.key === k ? -this.sort.dir : (k === "mean" ? -1 : 1) };
                        this.renderTable(); } },
       text + (key === k ? (dir > 0 ? " ▲" : " ▼") : ""));
+    const ciHead = this.estimator === "mean" ? `${LEVEL * 100}% CI of the mean` : `IQM [${LEVEL * 100}% CI]`;
+    const ciText = (ci) => (!ci ? "–" : this.estimator === "mean" ? interval(ci.low, ci.high)
+      : `${num(ci.estimate)} ${interval(ci.low, ci.high)}`);
     const table = h("table", { id: "results-table" },
       h("thead", {}, h("tr", {}, h("th", {}, ""), th("config_id", "config", "num"),
                        this.names.map((n) => th(n, n, "num")), th("n", "n", "num"),
-                       th("mean", "mean ± SE", "num"), th("events", "events ± SE", "num"), h("th", {}, "curve"))),
+                       th("mean", "mean ± SE", "num"), h("th", { class: "num", title: "percentile bootstrap over "
+                         + "the seeds (GET /sweeps/{id}/results?ci=)" }, ciHead),
+                       th("events", "events ± SE", "num"), h("th", {}, "curve"))),
       h("tbody", {}, shown.map((c) => h("tr", { class: c.config_id === this.best ? "best" : "",
                                                 dataset: { config: c.config_id } },
         h("td", { title: c.config_id === this.best ? "the best configuration (highest mean)" : "" },
@@ -140,6 +153,7 @@ class SweepView {
         this.names.map((n) => h("td", { class: "num" }, String(c.params[n]))),
         h("td", { class: "num" }, c.n),
         h("td", { class: "num mean", dataset: { mean: c.mean ?? "", se: c.se ?? "" } }, meanSe(c.mean, c.se)),
+        ciCell(this.intervals.get(c.config_id), ciText),
         h("td", { class: "num" }, meanSe(c.events_mean, c.events_se)),
         h("td", {}, h("input", { type: "checkbox", checked: chosen.has(c.config_id), "aria-label": "show its curve",
                                  onchange: (e) => this.toggleCurve(c.config_id, e.target.checked) }))))));
@@ -148,7 +162,50 @@ class SweepView {
       h("span", {}, `rows ${this.page * ROWS + 1}–${Math.min(rows.length, (this.page + 1) * ROWS)} of ${rows.length}`),
       h("button", { disabled: this.page >= pages - 1, onclick: () => { this.page++; this.renderTable(); } }, "next »"))
       : null;
-    fill(this.el.table, table, pager);
+    const estimator = h("label", {}, "interval of the: ",
+      h("select", { id: "estimator", onchange: (e) => { this.estimator = e.target.value;
+                                                         this.loadIntervals().catch(showProblem); } },
+        [["mean", "mean"], ["iqm", "interquartile mean"]].map(([v, t]) =>
+          h("option", { value: v, selected: v === this.estimator }, t))));
+    fill(this.el.table, h("div", { class: "row" }, estimator, this.intervalNote ?
+      h("span", { class: "muted" }, this.intervalNote) : null), table, pager);
+  }
+
+  /** Every configuration's bootstrap interval (of a sweep the service computes them for at once). */
+  async loadIntervals() {
+    const limit = await maxTableConfigs();
+    if (this.results.length > limit) {
+      this.intervals = new Map();
+      this.intervalNote = `Intervals are computed for up to ${limit} configurations at once; this sweep has ` +
+        `${this.results.length}.`;
+    } else {
+      const { configs } = await get(`/sweeps/${this.id}/results?ci=${LEVEL}&estimator=${this.estimator}`);
+      this.intervals = new Map(configs.map((c) => [c.config_id, c.ci]));
+      this.intervalNote = "";
+    }
+    this.renderTable();
+  }
+
+  /** Which parameter the result depends on: per value the best configuration, and their spread. */
+  async loadSensitivitySummary() {
+    if (!this.names.length) { fill(this.el.sensSummary); return; }
+    if (this.results.length > await maxTableConfigs()) {
+      fill(this.el.sensSummary, h("p", { class: "muted" }, "The sensitivity summary is computed for smaller sweeps."));
+      return;
+    }
+    const { parameters } = await get(`/sweeps/${this.id}/sensitivity?ci=${LEVEL}`);
+    fill(this.el.sensSummary,
+      h("p", { class: "muted" }, "Per value of a parameter, the best configuration's mean (the others tuned); the "
+        + `spread is the highest of those minus the lowest, with its ${LEVEL * 100}% bootstrap interval.`),
+      h("table", { id: "sensitivity-table" },
+        h("thead", {}, h("tr", {}, ["parameter", "spread of the best means", "best mean per value"]
+          .map((c) => h("th", {}, c)))),
+        h("tbody", {}, parameters.map((p) => h("tr", { dataset: { parameter: p.name } },
+          h("td", {}, p.name),
+          h("td", { class: "num spread", dataset: { estimate: p.spread.estimate ?? "", low: p.spread.low ?? "",
+                                                    high: p.spread.high ?? "" } },
+            `${num(p.spread.estimate)} ${interval(p.spread.low, p.spread.high)}`),
+          h("td", {}, p.values.map((v) => `${v.value}: ${num(v.estimate)}`).join(" · ")))))));
   }
 
   renderSensitivity() {
@@ -233,6 +290,11 @@ class SweepView {
         h("td", { class: "num" }, t.attempts), h("td", {}, h("pre", { class: "error" }, t.error || "")))))),
       this.sweep.progress.failed > trials.length ? h("p", { class: "muted" }, `the first ${trials.length} of ${num(this.sweep.progress.failed)}`) : null);
   }
+}
+
+function ciCell(ci, text) {
+  return h("td", { class: "num ci", dataset: ci ? { estimate: ci.estimate ?? "", low: ci.low ?? "",
+                                                    high: ci.high ?? "" } : {} }, text(ci));
 }
 
 function bestOf(configs) {
