@@ -2,12 +2,15 @@
 algorithm comparisons, written from the sweeps' answers (a running service's, or the
 store's in this process).
 
-Beyond the thesis' own analysis each comparison carries Hedges' g and a
-Holm-adjusted p-value, and each configuration the reward rate over the final 10 %
-of steps and (mountain car) the step by which the first goal was reached.
+Beyond the thesis' own analysis each comparison carries Hedges' g, a Holm-adjusted
+p-value (over the tests of its own table), the probability of improvement P(A > B) with
+its bootstrap interval and the reading of that interval beside the t-test's, and the
+performance profiles of the compared algorithms' best configurations; each configuration
+its bootstrap intervals (of the mean and of the interquartile mean), the reward rate over
+the final 10 % of steps and (mountain car) the step by which the first goal was reached.
 """
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
@@ -68,10 +71,14 @@ def _label(params: dict[str, Any], names: Sequence[str]) -> str:
     return ", ".join(f"{n}={_value(params[n])}" for n in names)
 
 
-def config_table(data: SweepData, field: str = "mean") -> str:
-    """Mean ± standard error laid out like the thesis' appendix (two axes: rows x columns)."""
+LEVEL = 0.95  # of every interval in the report
+REPS = 2000  # resamples of the seeds behind each (as the service's default)
+
+
+def grid_table(data: SweepData, cell: Callable[[dict[str, Any]], str], heading: str) -> str:
+    """One cell per configuration laid out like the thesis' appendix (two axes: rows x columns;
+    else a row per configuration)."""
     axes = grid_axes(data.spec)
-    se_field = "se" if field == "mean" else "events_se"
     by_params = {tuple(c["params"][n] for n, _ in axes): c for c in data.configs}
     if len(axes) == 2:
         (rn, rows), (cn, cols) = axes
@@ -79,15 +86,38 @@ def config_table(data: SweepData, field: str = "mean") -> str:
                  "|---" * (len(cols) + 1) + "|"]
         for r in rows:
             # 0 and 0.0 are one key: the spec's values find the resolved ones
-            cells = [_fmt(by_params[(r, c)][field], by_params[(r, c)][se_field]) for c in cols]
-            lines.append(f"| {_value(r)} | " + " | ".join(cells) + " |")
+            lines.append(f"| {_value(r)} | " + " | ".join(cell(by_params[(r, c)]) for c in cols) + " |")
         return "\n".join(lines)
     names = [n for n, _ in axes]
-    lines = ["| " + " | ".join(names) + " | n | mean ± se |", "|---" * (len(names) + 2) + "|"]
+    lines = ["| " + " | ".join(names) + f" | n | {heading} |", "|---" * (len(names) + 2) + "|"]
     for c in data.configs:
-        lines.append("| " + " | ".join(_value(c["params"][n]) for n in names) + f" | {c['n']} | "
-                     + _fmt(c[field], c[se_field]) + " |")
+        lines.append("| " + " | ".join(_value(c["params"][n]) for n in names) + f" | {c['n']} | {cell(c)} |")
     return "\n".join(lines)
+
+
+def config_table(data: SweepData, field: str = "mean") -> str:
+    """Mean ± standard error of each configuration."""
+    se_field = "se" if field == "mean" else "events_se"
+    return grid_table(data, lambda c: _fmt(c[field], c[se_field]), "mean ± se")
+
+
+def _interval(i: stats.Interval, digits: int = 1) -> str:
+    return "-" if i.low is None or i.high is None else f"[{i.low:.{digits}f}, {i.high:.{digits}f}]"
+
+
+def interval_table(data: SweepData, estimator: stats.Estimator) -> str:
+    """Each configuration's bootstrap interval of its mean, or its IQM and the IQM's interval
+    (percentile, the seeds resampled; seeded by the configuration's id as the service is)."""
+    by_id = returns_by_config(data)
+
+    def cell(c: dict[str, Any]) -> str:
+        i = stats.bootstrap_interval(by_id.get(c["config_id"], []), estimator, LEVEL, "percentile", REPS,
+                                     seed=(0, c["config_id"]))
+        if estimator == "mean" or i.estimate is None:
+            return _interval(i)
+        return f"{i.estimate:.1f} {_interval(i)}"
+
+    return grid_table(data, cell, f"{LEVEL:.0%} interval" if estimator == "mean" else "IQM [interval]")
 
 
 def significance_summary(data: SweepData) -> str:
@@ -202,25 +232,84 @@ def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str]
     for s in settings:
         for i in range(len(parts)):
             for j in range(i + 1, len(parts)):
-                c = stats.compare(samples[i][s], samples[j][s], alpha)
+                x, y = samples[i][s], samples[j][s]
                 rows.append((", ".join(f"{k}={_value(v)}" for k, v in zip(keys, s, strict=True)), parts[i].key,
-                             parts[j].key, c, stats.hedges_g(samples[i][s], samples[j][s])))
+                             parts[j].key, stats.compare(x, y, alpha), stats.hedges_g(x, y), x, y))
     bests = [stats.best({k: v for k, v in smp.items() if v}) for smp in samples]
     for i in range(len(parts)):
         for j in range(i + 1, len(parts)):
             a, b = samples[i][bests[i]], samples[j][bests[j]]
             rows.append((f"best: {bests[i]} vs {bests[j]}", parts[i].key, parts[j].key, stats.compare(a, b, alpha),
-                         stats.hedges_g(a, b)))
+                         stats.hedges_g(a, b), a, b))
     adjusted = stats.holm([r[3].p_value for r in rows])
-    lines = [f"### {title}", "", "| setting | A | B | mean A | mean B | test | p | Holm p | Hedges' g | significant |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for (setting, name_a, name_b, c, g), p_adj in zip(rows, adjusted, strict=True):
+    lines = [f"### {title}", "",
+             "| setting | A | B | mean A | mean B | test | p | Holm p | Hedges' g | significant | "
+             f"P(A > B) [{LEVEL:.0%}] | by the interval |", "|---" * 12 + "|"]
+    agree, differ = 0, []
+    for k, ((setting, name_a, name_b, c, g, x, y), p_adj) in enumerate(zip(rows, adjusted, strict=True)):
         ma = "-" if c.mean_a is None else f"{c.mean_a:.1f}"
         mb = "-" if c.mean_b is None else f"{c.mean_b:.1f}"
         gs = "-" if g is None else f"{g:.2f}"
+        imp = stats.improvement_interval(x, y, LEVEL, REPS, seed=(0, k))
+        by_test, by_interval = t_test_reading(c), interval_reading(imp)
+        if by_test == by_interval:
+            agree += 1
+        else:
+            differ.append(f"{setting} ({name_a} vs {name_b}: t-test {by_test}, interval {by_interval})")
+        p_imp = "-" if imp.estimate is None else f"{imp.estimate:.2f} {_interval(imp, 2)}"
         lines.append(f"| {setting} | {name_a} | {name_b} | {ma} | {mb} | {c.variance_test}+{c.test} | {c.p_value:.3g} |"
-                     f" {p_adj:.3g} | {gs} | {'yes' if c.significant else 'no'} |")
+                     f" {p_adj:.3g} | {gs} | {'yes' if c.significant else 'no'} | {p_imp} | {by_interval} |")
+    lines += ["", f"Holm's adjustment is over the {len(rows)} tests of this table. Read with intervals (A or B "
+              f"better where the {LEVEL:.0%} bootstrap interval of P(A > B) excludes ½), the verdict agrees with "
+              f"the t-test's (p < {alpha}) at {agree} of {len(rows)} comparisons"
+              + (f"; they differ at {'; '.join(differ)}." if differ else ".")]
     return "\n".join(lines)
+
+
+def t_test_reading(c: stats.Comparison) -> str:
+    """Which is better by the thesis' test: "A", "B" or "same"."""
+    if not c.significant or c.mean_a is None or c.mean_b is None:
+        return "same"
+    return "A" if c.mean_a > c.mean_b else "B"
+
+
+def interval_reading(i: stats.Interval) -> str:
+    """Which is better by the interval of P(A > B): "A" above ½, "B" below, else "same"."""
+    if i.low is None or i.high is None:
+        return "same"
+    return "A" if i.low > 0.5 else "B" if i.high < 0.5 else "same"
+
+
+def best_returns(data: SweepData) -> tuple[int, list[float]] | None:
+    """The best configuration (by mean) of a sweep and its returns; None if nothing ran."""
+    by_id = {k: v for k, v in returns_by_config(data).items() if v}
+    if not by_id:
+        return None
+    best = stats.best(by_id)
+    return best, by_id[best]
+
+
+def profiles_figure(title: str, parts: list[SweepData], out: Path) -> Path | None:
+    """The performance profiles of each sweep's best configuration, with their bootstrap bands."""
+    bests = [(d.key, b) for d in parts if (b := best_returns(d)) is not None]
+    if not bests:
+        return None
+    taus = stats.thresholds([np.array(r) for _, (_, r) in bests])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for key, (config_id, returns) in bests:
+        p = stats.performance_profile(returns, taus, LEVEL, REPS, seed=(0, config_id))
+        fraction, low, high = (np.array(v, dtype=float) for v in (p.fraction, p.low, p.high))  # none is None: runs
+        line = ax.step(taus, fraction, where="post", label=f"{key} (config {config_id})")[0]
+        ax.fill_between(taus, low, high, step="post", alpha=0.2, color=line.get_color())
+    ax.set_xlabel("total return")
+    ax.set_ylabel("fraction of runs above it")
+    ax.set_title(f"Performance profiles, best configurations ({LEVEL:.0%} bands)", fontsize=9)
+    ax.legend(fontsize=7)
+    return _save(fig, out / f"{_slug(title)}-profiles.png")
+
+
+def _slug(text: str) -> str:
+    return "".join(ch if ch.isalnum() else "-" for ch in text.lower()).strip("-")[:80]
 
 
 @dataclass(frozen=True)
@@ -255,7 +344,11 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str, compariso
         parts += [f"## {name}" if name.startswith(f"{key}:") else f"## {key}: {name}", "",
                   f"{d.spec['env']}, {d.spec['algorithm']}, {len(d.configs)} configurations, "
                   f"{d.spec['steps']:,} steps, {len(d.trials) // max(1, len(d.configs))} seeds each.", "",
-                  "Total return, mean ± standard error:", "", config_table(d), ""]
+                  "Total return, mean ± standard error:", "", config_table(d), "",
+                  f"Total return, {LEVEL:.0%} bootstrap interval of the mean (percentile, {REPS:,} resamples of "
+                  "the seeds):", "", interval_table(d, "mean"), "",
+                  f"Total return, interquartile mean and its {LEVEL:.0%} bootstrap interval:", "",
+                  interval_table(d, "iqm"), ""]
         if d.spec["env"] == "mountaincar":
             parts += ["Goals reached, mean ± standard error:", "", config_table(d, "events_mean"), ""]
         parts += [significance_summary(d), "", f"![{key}]({fig.name})", "", "Beyond the thesis:", "",
@@ -265,6 +358,8 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str, compariso
         # a comparison of fewer sweeps only stands in for a fuller one that cannot be made
         if all(k in sweeps for k in keys) and not any(set(keys) <= w for w in written):
             parts += [algorithm_comparison(title, [sweeps[k] for k in keys], params), ""]
+            if profiles := profiles_figure(title, [sweeps[k] for k in keys], out):
+                parts += [f"![profiles: {title}]({profiles.name})", ""]
             written.append(set(keys))
     for name, keys in comparisons.curves:
         if all(k in sweeps for k in keys):

@@ -44,7 +44,7 @@ def test_the_comparison_table_is_scipy_holm_and_hedges_by_hand():
 
     text = algorithm_comparison("t", [sweep("A", "cartpole", 10, configs, trials=trials(a1, a2)),
                                       sweep("B", "cartpole", 10, configs, trials=trials(b1, b2))], ["alpha_w"])
-    rows = [line.split("|")[1:-1] for line in text.splitlines()[4:]]
+    rows = [line.split("|")[1:-1] for line in text.splitlines()[4:] if line.startswith("|")]
     assert [r[0].strip() for r in rows] == ["alpha_w=0.1", "alpha_w=0.01", "best: (0.01,) vs (0.01,)"]
     # by hand: each row's test, then Holm over the three, then Hedges' g
     pairs = [(a1, b1), (a2, b2), (a2, b2)]
@@ -61,3 +61,11 @@ def test_the_comparison_table_is_scipy_holm_and_hedges_by_hand():
         pooled = np.sqrt(((n1 - 1) * x.var(ddof=1) + (n2 - 1) * y.var(ddof=1)) / (n1 + n2 - 2))
         g = (x.mean() - y.mean()) / pooled * (1 - 3 / (4 * (n1 + n2) - 9))
         assert (r[6].strip(), r[7].strip(), r[8].strip()) == (f"{pi:.3g}", f"{hi:.3g}", f"{g:.2f}")
+        # P(A > B): the Mann-Whitney U over n1 n2, and the verdict of its interval
+        u = sp.mannwhitneyu(x, y).statistic / (n1 * n2)
+        assert r[10].strip().startswith(f"{u:.2f} [")
+        low, high = (float(v) for v in r[10].split("[")[1].rstrip(" ]").split(","))
+        assert r[11].strip() == ("A" if low > 0.5 else "B" if high < 0.5 else "same")
+    assert [r[11].strip() for r in rows] == ["same", "B", "B"]  # b2 is 2 above a2, b1 close to a1
+    last = text.splitlines()[-1]
+    assert "over the 3 tests of this table" in last and "agrees with the t-test's (p < 0.05) at" in last
