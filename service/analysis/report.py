@@ -220,37 +220,50 @@ def returns_by_config(data: SweepData) -> dict[int, list[float]]:
     return out
 
 
-def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str], alpha: float = 0.05) -> str:
-    """For each setting of ``keys``, every pair of the sweeps compared (thesis figs. 4.9, 4.17),
-    then best against best; with Hedges' g and Holm-adjusted p-values."""
+@dataclass(frozen=True)
+class Sample:
+    config_id: int
+    returns: list[float]
+
+
+def setting_pairs(parts: list[SweepData], keys: Sequence[str]) -> list[tuple[str, int, int, Sample, Sample]]:
+    """For each setting of ``keys`` that every sweep has, every pair of the sweeps (by index),
+    then the best configuration of each against the best of each other (thesis figs. 4.9, 4.17)."""
     samples = []
     for d in parts:
         by_id = returns_by_config(d)
-        samples.append({tuple(c["params"][k] for k in keys): by_id.get(c["config_id"], []) for c in d.configs})
+        samples.append({tuple(c["params"][k] for k in keys): Sample(c["config_id"], by_id.get(c["config_id"], []))
+                        for c in d.configs})
     settings = [s for s in samples[0] if all(s in other for other in samples[1:])]
-    rows = []
-    for s in settings:
-        for i in range(len(parts)):
-            for j in range(i + 1, len(parts)):
-                x, y = samples[i][s], samples[j][s]
-                rows.append((", ".join(f"{k}={_value(v)}" for k, v in zip(keys, s, strict=True)), parts[i].key,
-                             parts[j].key, stats.compare(x, y, alpha), stats.hedges_g(x, y), x, y))
-    bests = [stats.best({k: v for k, v in smp.items() if v}) for smp in samples]
-    for i in range(len(parts)):
-        for j in range(i + 1, len(parts)):
-            a, b = samples[i][bests[i]], samples[j][bests[j]]
-            rows.append((f"best: {bests[i]} vs {bests[j]}", parts[i].key, parts[j].key, stats.compare(a, b, alpha),
-                         stats.hedges_g(a, b), a, b))
+    pairs = [(i, j) for i in range(len(parts)) for j in range(i + 1, len(parts))]
+    rows = [(", ".join(f"{k}={_value(v)}" for k, v in zip(keys, s, strict=True)), i, j, samples[i][s], samples[j][s])
+            for s in settings for i, j in pairs]
+    bests = [stats.best({k: v.returns for k, v in smp.items() if v.returns}) for smp in samples]
+    rows += [(f"best: {bests[i]} vs {bests[j]}", i, j, samples[i][bests[i]], samples[j][bests[j]]) for i, j in pairs]
+    return rows
+
+
+def improvement_of(x: Sample, y: Sample) -> stats.Interval:
+    """P(a run of x beats one of y) and its interval, seeded by the two configurations as the
+    service seeds /improvement."""
+    return stats.improvement_interval(x.returns, y.returns, LEVEL, REPS, seed=(0, x.config_id, y.config_id))
+
+
+def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str], alpha: float = 0.05) -> str:
+    """Every pair of the sweeps setting by setting, then best against best; with Hedges' g,
+    Holm-adjusted p-values and the probability of improvement."""
+    rows = [(setting, parts[i].key, parts[j].key, stats.compare(x.returns, y.returns, alpha),
+             stats.hedges_g(x.returns, y.returns), x, y) for setting, i, j, x, y in setting_pairs(parts, keys)]
     adjusted = stats.holm([r[3].p_value for r in rows])
     lines = [f"### {title}", "",
              "| setting | A | B | mean A | mean B | test | p | Holm p | Hedges' g | significant | "
              f"P(A > B) [{LEVEL:.0%}] | by the interval |", "|---" * 12 + "|"]
     agree, differ = 0, []
-    for k, ((setting, name_a, name_b, c, g, x, y), p_adj) in enumerate(zip(rows, adjusted, strict=True)):
+    for (setting, name_a, name_b, c, g, x, y), p_adj in zip(rows, adjusted, strict=True):
         ma = "-" if c.mean_a is None else f"{c.mean_a:.1f}"
         mb = "-" if c.mean_b is None else f"{c.mean_b:.1f}"
         gs = "-" if g is None else f"{g:.2f}"
-        imp = stats.improvement_interval(x, y, LEVEL, REPS, seed=(0, k))
+        imp = improvement_of(x, y)
         by_test, by_interval = t_test_reading(c), interval_reading(imp)
         if by_test == by_interval:
             agree += 1
@@ -309,7 +322,8 @@ def profiles_figure(title: str, parts: list[SweepData], out: Path) -> Path | Non
 
 
 def _slug(text: str) -> str:
-    return "".join(ch if ch.isalnum() else "-" for ch in text.lower()).strip("-")[:80]
+    """A file name of a title: its words, lower case, joined by dashes."""
+    return "-".join("".join(ch if ch.isalnum() else " " for ch in text.lower()).split())[:80]
 
 
 @dataclass(frozen=True)

@@ -6,14 +6,20 @@ either serves the same code; its dispatcher runs in a thread of this process, on
 Ray, while it is open.
 """
 
+import json
 from collections.abc import Iterator
 from contextlib import closing, contextmanager
+from pathlib import Path
 from typing import Any
 
+from sqlalchemy import select
+
+from service.analysis.report import SweepData, fetch
 from service.settings import Settings
 from service.store import pages, queue, results
 from service.store.engine import Store, is_sqlite
 from service.store.migrate import upgrade
+from service.store.models import Sweep
 from service.store.specs import SweepSpec, expand
 from worker.dispatcher import dispatching
 
@@ -59,3 +65,22 @@ def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService
     upgrade(db)
     with closing(Store.open(db, pool_size=2)) as store, dispatching(store.writes, lease_seconds, is_sqlite(db)):
         yield LocalService(store, Settings(db=db, lease_seconds=lease_seconds))
+
+
+def committed_sweeps(db: Path, specs: dict[str, Path]) -> dict[str, SweepData]:
+    """The newest sweep of each spec in a results database, read without running anything
+    (``mlsweep findings``: the committed databases are the findings' data)."""
+    if not db.is_file():
+        raise LookupError(f"no database {db}")
+    with closing(Store.open(f"sqlite:///{db}", pool_size=1)) as store:
+        reader = LocalService(store, Settings(db=f"sqlite:///{db}"))
+        with store.read() as session:
+            stored = [(s.id, s.spec) for s in session.scalars(select(Sweep).order_by(Sweep.id))]
+        out = {}
+        for key, path in specs.items():
+            wanted = SweepSpec(**json.loads(path.read_text())).model_dump(mode="json")
+            ids = [sid for sid, spec in stored if spec == wanted]
+            if not ids:
+                raise LookupError(f"{db} has no sweep of {path}")
+            out[key] = fetch(reader, key, ids[-1])
+        return out

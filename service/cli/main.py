@@ -227,9 +227,36 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         data = {i: fetch(client, i, sid) for i, sid in submitted.items()}
     wall = time.monotonic() - start
     header = (f"Sweeps: {', '.join(ids)}; seeds {args.seeds or 'as specified'}, steps x {args.steps_scale:g}; "
-              f"wall time {wall / 60:.1f} min on {os.cpu_count()} CPUs.")
+              f"this invocation's wall time {wall / 60:.1f} min on {os.cpu_count()} CPUs (trials already in the "
+              "database are not run again).")
     path = write_report(data, out, header, load_comparisons(specs_folder() / "comparisons.yaml"))
     print(f"report: {path} ({wall / 60:.1f} min)")
+    return 0
+
+
+def cmd_findings(args: argparse.Namespace) -> int:
+    from service.analysis.findings import rewrite
+    from service.cli.local import committed_sweeps
+
+    results = Path(args.results)
+    readme = results / "README.md"
+    if not readme.is_file():
+        print(f"mlsweep findings: no {readme}", file=sys.stderr)
+        return 2
+    specs = spec_files([specs_folder() / d for d in ("thesis", "extra", "next")])
+    try:
+        text = rewrite(readme, lambda folder, keys: committed_sweeps(results / folder / "mlsweep.db",
+                                                                     {k: specs[k] for k in keys}))
+    except (KeyError, LookupError) as e:
+        print(f"mlsweep findings: {e}", file=sys.stderr)
+        return 2
+    if args.check:
+        if text != readme.read_text():
+            print(f"mlsweep findings: {readme} differs from its databases; run mlsweep findings", file=sys.stderr)
+            return 1
+        return 0
+    readme.write_text(text)
+    print(f"findings: {readme}")
     return 0
 
 
@@ -419,6 +446,11 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--specs", action="append",
                      help="a folder of specs; repeat it for more (default: specs/thesis)")
     rep.set_defaults(fn=cmd_reproduce)
+
+    find = sub.add_parser("findings", help="rewrite the findings blocks of a results README from its databases")
+    find.add_argument("--results", default="docs/results", help="the results folder (its README.md and databases)")
+    find.add_argument("--check", action="store_true", help="write nothing; exit 1 if a block is not what its data say")
+    find.set_defaults(fn=cmd_findings)
     return parser
 
 

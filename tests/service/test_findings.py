@@ -1,0 +1,53 @@
+"""The findings of docs/results/README.md cannot drift from their data: every block that
+`mlsweep findings` writes is what the committed databases give now, and a block that says
+something else, or that no code writes, is caught."""
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from service.analysis.findings import BLOCKS
+from service.cli.main import main
+
+RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
+
+
+def test_the_committed_findings_are_what_the_committed_databases_say():
+    assert main(["findings", "--results", str(RESULTS), "--check"]) == 0
+    text = (RESULTS / "README.md").read_text()
+    assert all(f"<!-- findings: {name} -->" in text for name in BLOCKS)  # every block is in the README
+
+
+@pytest.fixture
+def results(tmp_path):
+    """A copy of the results README beside the committed databases (linked, not copied)."""
+    shutil.copy(RESULTS / "README.md", tmp_path / "README.md")
+    for folder in ("cartpole", "mountaincar"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "mlsweep.db").symlink_to(RESULTS / folder / "mlsweep.db")
+    return tmp_path
+
+
+def test_a_number_typed_into_a_block_is_caught_and_rewritten(results, capsys):
+    readme = results / "README.md"
+    text = readme.read_text()
+    block = text.index("<!-- findings: fig-4.17 -->")
+    row = text.index("| best: ", block)
+    cell = text.index(" | ", row + 2)  # the row's first number: A's mean
+    readme.write_text(text[:cell] + " | -1.0" + text[text.index(" | ", cell + 3):])
+    assert main(["findings", "--results", str(results), "--check"]) == 1
+    assert "differs from its databases" in capsys.readouterr().err
+    assert main(["findings", "--results", str(results)]) == 0
+    assert readme.read_text() == text
+
+
+def test_an_unknown_block_or_a_missing_database_is_a_clear_error(results, capsys):
+    readme = results / "README.md"
+    readme.write_text(readme.read_text() + "\n<!-- findings: fig-9.99 -->\n<!-- /findings -->\n")
+    assert main(["findings", "--results", str(results), "--check"]) == 2
+    assert "no findings block named 'fig-9.99'" in capsys.readouterr().err
+    shutil.copy(RESULTS / "README.md", readme)
+    (results / "cartpole" / "mlsweep.db").unlink()
+    assert main(["findings", "--results", str(results), "--check"]) == 2
+    assert "no database" in capsys.readouterr().err
