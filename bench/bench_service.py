@@ -1,20 +1,25 @@
 """End-to-end throughput of the embedded service: 1,000 tiny trials (beside Ray Tune's grid
 search running the same trials), and the cp-trace sweep.
 
-    .venv/bin/python bench/bench_service.py [--skip-cp-trace] [--skip-tune]
+    .venv/bin/python bench/bench_service.py [--repeat N] [--skip-cp-trace] [--skip-tune] [--tune-defaults]
 
 Run by hand, not in CI.  Starts the app in-process with its dispatcher on an embedded Ray
 and a fresh SQLite database, as `mlsweep serve` does.  The peer needs the ``bench`` extra
 (``pip install -c constraints.txt -e ".[bench]"``): Ray Tune runs the same 1,000
 ``core.run_trial`` calls as a grid search on the same Ray, once with ``reuse_actors=True``
-and once with its defaults; its figures print beside ours, with their ratio.
+and (``--tune-defaults``: 0.5 trials/s, half an hour) with its defaults; its figures print
+beside ours, with their ratio. Each of our measurements is repeated ``--repeat`` times on new
+trials (the grid moved by a hair each time: a stored trial is never run again) and the
+median printed.
 """
 
 import argparse
 import os
+import statistics
 import sys
 import tempfile
 import time
+from datetime import datetime
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -33,11 +38,13 @@ CP_TRACE = {"name": "cp-trace", "env": "cartpole", "algorithm": "double_ac", "st
 
 
 def run(client: TestClient, spec: dict) -> tuple[float, list[dict]]:
-    start = time.perf_counter()
+    """Seconds from the submit to the sweep's end as the service recorded it (``finished_at``):
+    polled at leisure, so that the polling takes no CPU from the trials and adds no wait."""
+    start = time.time()
     sid = client.post("/sweeps", json=spec).json()["id"]
-    while client.get(f"/sweeps/{sid}").json()["status"] not in ("done", "failed"):
-        time.sleep(0.05)
-    wall = time.perf_counter() - start
+    while (sweep := client.get(f"/sweeps/{sid}").json())["status"] not in ("done", "failed"):
+        time.sleep(0.25)
+    wall = datetime.fromisoformat(sweep["finished_at"]).timestamp() - start
     return wall, client.get(f"/sweeps/{sid}/trials").json()["trials"]
 
 
@@ -64,10 +71,20 @@ def run_tune(storage: str, reuse_actors: bool) -> float:
     return wall
 
 
+def moved(spec: dict, k: int) -> dict:
+    """The spec with its first swept values moved by k hairs: the same work, new trials."""
+    grid = dict(spec["grid"])
+    name, values = next(iter(grid.items()))
+    grid[name] = [v + k * 1e-9 for v in values]
+    return {**spec, "name": f"{spec['name']} #{k}", "grid": grid}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
+    parser.add_argument("--repeat", type=int, default=5, help="runs of each of our measurements (median printed)")
     parser.add_argument("--skip-cp-trace", action="store_true")
     parser.add_argument("--skip-tune", action="store_true", help="do not run the Ray Tune peer")
+    parser.add_argument("--tune-defaults", action="store_true", help="also run Tune with its defaults (slow)")
     args = parser.parse_args()
     os.environ.setdefault("RAY_AIR_NEW_OUTPUT", "0")
     start_ray(None)
@@ -78,16 +95,25 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         with embedded_service(f"sqlite:///{tmp}/bench.db") as client:
             run(client, {**TINY, "seeds": 4, "name": "warm-up"})  # compile in every Ray worker
-            wall, trials = run(client, TINY)
-            ours = len(trials) / wall
-            print(f"mlsweep, 1,000 trials of 100 steps: {wall:6.2f} s wall, {ours:6.0f} trials/s (goal >= 1,000)")
+            walls = []
+            for k in range(args.repeat):
+                wall, trials = run(client, moved(TINY, k))
+                assert len(trials) == 1000
+                walls.append(wall)
+            ours = 1000 / statistics.median(walls)
+            print(f"mlsweep, 1,000 trials of 100 steps: median {statistics.median(walls):6.2f} s wall of "
+                  f"{args.repeat} ({', '.join(f'{w:.2f}' for w in walls)}), {ours:6.0f} trials/s (goal >= 1,000)")
             if not args.skip_cp_trace:
-                wall, trials = run(client, CP_TRACE)
-                busy = sum(t["seconds"] for t in trials)
-                print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = {busy / cpus:.1f} s;"
-                      f" ratio {wall / (busy / cpus):.3f} (goal <= 1.15)")
+                ratios = []
+                for k in range(args.repeat):
+                    wall, trials = run(client, moved(CP_TRACE, k))
+                    busy = sum(t["seconds"] for t in trials)
+                    ratios.append(wall / (busy / cpus))
+                    print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = "
+                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}")
+                print(f"cp-trace ratio, median of {args.repeat}: {statistics.median(ratios):.3f} (goal <= 1.05)")
         if not args.skip_tune:
-            for reuse in (True, False):
+            for reuse in (True, False) if args.tune_defaults else (True,):
                 wall = run_tune(f"{tmp}/tune-{reuse}", reuse)
                 print(f"Ray Tune grid search, the same 1,000 trials, reuse_actors={reuse}: {wall:6.2f} s wall,"
                       f" {1000 / wall:6.1f} trials/s; mlsweep / Tune = {ours / (1000 / wall):.1f}")

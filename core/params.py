@@ -128,10 +128,9 @@ def resolve_params(env: str, algorithm: str, params: Mapping[str, Any] | None = 
     """
     table = parameter_table(env, algorithm)
     given = dict(params or {})
-    names = all_parameter_names()
     for name in sorted(given):
         if name not in table:
-            if name in names:
+            if name in all_parameter_names():
                 raise ParameterError(name, f"does not apply to env {env!r} with algorithm {algorithm!r}")
             raise ParameterError(name, "unknown parameter")
     resolved: dict[str, Any] = {}

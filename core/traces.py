@@ -116,8 +116,9 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
     starting at ``initial[k]`` on every feature."""
     k = len(class_w)
     length = trace_length(lam, threshold)
-    w = np.empty((n_features, k))
-    w[:, :] = initial[None, :]
+    # the allocator's zero pages when every weight starts at 0; else a tiled row (a broadcast
+    # assignment to the strided columns takes 9 times as long: a tiny trial's largest cost)
+    w = np.zeros((n_features, k)) if not initial.any() else np.tile(initial, n_features).reshape(n_features, k)
     return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((k, ring)), np.zeros((k, ring)),
                  np.zeros((k, ring)),
                  lam ** np.arange(length - 1, -1, -1, dtype=np.float64), np.full(1, -1, dtype=np.int64))

@@ -15,7 +15,7 @@ PRIOR_PER_STEP = {("cartpole", "ac"): 4e-6, ("cartpole", "catv"): 7e-6, ("cartpo
                   ("pendulum", "ac"): 3e-6, ("pendulum", "catv"): 4e-6, ("pendulum", "double_ac"): 6e-6,
                   ("acrobot", "ac"): 6e-6, ("acrobot", "catv"): 8e-6, ("acrobot", "double_ac"): 12e-6}
 UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
-PRIOR_SETUP = 2e-3  # seconds a trial costs besides its steps
+PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (about 0.5 ms on cart pole, rounded up)
 WEIGHT = 0.2  # of the newest trial in the running means
 
 

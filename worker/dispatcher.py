@@ -92,6 +92,12 @@ class Dispatcher:
     _last_try: float = 0.0
     _capacity: tuple[int, float] | None = None  # (capacity, when it was looked up)
     _last_estimate: float | None = None  # of the last trial claimed
+    _nudged: threading.Event = field(default_factory=threading.Event)
+
+    def nudge(self) -> None:
+        """New work is in the database: claim now instead of at the end of the idle wait (an API
+        in this process calls it after a submit)."""
+        self._nudged.set()
 
     def capacity(self) -> int:
         """Tasks to keep in flight: about twice the cluster's CPUs, looked up again every
@@ -137,7 +143,8 @@ class Dispatcher:
             if held < wanted and self._down_since is None:
                 self._with_database(functools.partial(self._claim, min(MAX_CLAIM, wanted - held)))
             if not self._in_flight and not self._claimed:
-                stop.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
+                self._nudged.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
+                self._nudged.clear()
 
     def _with_database(self, work: Callable[[], None]) -> bool:
         """Run ``work`` (its own transaction); a database that cannot answer is logged once
@@ -195,7 +202,7 @@ class Dispatcher:
             batch = [self._claimed.popleft()]
             cost = self._estimate(batch[0])
             while (self._claimed and len(batch) < self.max_batch
-                   and cost + (nxt := self._estimate(self._claimed[0])) <= target):
+                   and cost + (nxt := self._estimate(self._claimed[0])) <= target * (1 + 1e-9)):  # even shares
                 batch.append(self._claimed.popleft())
                 cost += nxt
             work -= cost
@@ -232,11 +239,10 @@ class Dispatcher:
         result stored before a failed commit is not stored twice)."""
         finished = list(self._unrecorded)
         with session_scope(self.sessions) as session:
+            queue.record_results(session=session, results=[(trial_id, out["result"], out["node_id"])
+                                                           for trial_id, out, _ in finished if out is not None])
             for trial_id, out, error in finished:
-                if out is not None:
-                    queue.record_result(session=session, trial_id=trial_id, result=out["result"],
-                                        node_id=out["node_id"])
-                else:
+                if out is None:
                     queue.record_failure(session=session, trial_id=trial_id, error=error or "unknown error")
             sweep_ids = set(session.scalars(select(SweepTrial.sweep_id).where(
                 SweepTrial.trial_id.in_([t for t, _, _ in finished]))))
@@ -277,6 +283,7 @@ class DispatcherThread:
 
     def join(self, timeout: float | None = None) -> None:
         self.stop.set()
+        self.dispatcher.nudge()  # out of its idle wait
         self.thread.join(timeout)
 
 

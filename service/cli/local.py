@@ -7,7 +7,7 @@ Ray, while it is open.
 """
 
 import json
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import closing, contextmanager
 from pathlib import Path
 from typing import Any
@@ -25,9 +25,10 @@ from worker.dispatcher import dispatching
 
 
 class LocalService:
-    def __init__(self, store: Store, settings: Settings) -> None:
+    def __init__(self, store: Store, settings: Settings, after_submit: Callable[[], None] | None = None) -> None:
         self.store = store
         self.settings = settings
+        self.after_submit = after_submit  # its dispatcher's nudge: a new sweep is claimed at once
 
     def submit(self, spec: dict[str, Any]) -> dict[str, Any]:
         parsed = SweepSpec(**spec)
@@ -35,6 +36,8 @@ class LocalService:
         with self.store.write() as session:
             sweep = queue.enqueue_sweep(session=session, name=parsed.name, spec=parsed.model_dump(mode="json"),
                                         configs=configs, seeds=seeds)
+        if self.after_submit:
+            self.after_submit()
         return {"id": sweep.id, "n_configs": len(configs), "n_trials": len(configs) * len(seeds)}
 
     def sweep(self, sweep_id: int) -> dict[str, Any]:
@@ -63,8 +66,9 @@ class LocalService:
 def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService]:
     """A ``LocalService`` on ``db`` with its dispatcher running, for as long as it is open."""
     upgrade(db)
-    with closing(Store.open(db, pool_size=2)) as store, dispatching(store.writes, lease_seconds, is_sqlite(db)):
-        yield LocalService(store, Settings(db=db, lease_seconds=lease_seconds))
+    with closing(Store.open(db, pool_size=2)) as store, \
+            dispatching(store.writes, lease_seconds, is_sqlite(db)) as dispatcher:
+        yield LocalService(store, Settings(db=db, lease_seconds=lease_seconds), dispatcher.nudge)
 
 
 def committed_sweeps(db: Path, specs: dict[str, Path]) -> dict[str, SweepData]:

@@ -46,7 +46,9 @@ def dispatcher_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hoo
 
     def on_start(app: "FastAPI") -> None:
         store = running.enter_context(contextlib.closing(Store.open(settings.db, pool_size=2)))
-        running.enter_context(dispatching(store.writes, settings.lease_seconds, is_sqlite(settings.db), ray_address))
+        dispatcher = running.enter_context(dispatching(store.writes, settings.lease_seconds, is_sqlite(settings.db),
+                                                       ray_address))
+        app.state.after_submit = dispatcher.nudge  # the route calls it: a new sweep is claimed at once
 
     return on_start, lambda app: running.close()
 

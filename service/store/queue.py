@@ -12,7 +12,7 @@ from datetime import datetime, timedelta
 from typing import Any, cast
 
 import numpy as np
-from sqlalchemy import CursorResult, Result, and_, exists, func, insert, literal, select, update
+from sqlalchemy import CursorResult, Result, Table, and_, bindparam, exists, func, insert, literal, select, update
 from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.orm import Session, aliased
 
@@ -143,13 +143,27 @@ def record_result(
     *, session: Session, trial_id: int, result: TrialResult, node_id: str | None = None
 ) -> bool:
     """Store a finished trial; a second report of a done trial changes nothing (returns False)."""
-    curve = np.asarray(result.curve, dtype="<f8").tobytes()
-    done = session.execute(
-        update(Trial).where(Trial.id == trial_id, Trial.status != TrialStatus.done)
-        .values(status=TrialStatus.done, total_return=result.total_return, events=result.events,
-                seconds=result.seconds, curve=curve, finished_at=utcnow(), lease_expires_at=None,
-                error=None, node_id=node_id))
-    return _changed(done) == 1
+    return record_results(session=session, results=[(trial_id, result, node_id)]) == 1
+
+
+_TRIALS = cast(Table, Trial.__table__)
+_RECORD = (update(_TRIALS).where(_TRIALS.c.id == bindparam("trial_id"), _TRIALS.c.status != TrialStatus.done)
+           .values(status=TrialStatus.done, total_return=bindparam("r_return"), events=bindparam("r_events"),
+                   seconds=bindparam("r_seconds"), curve=bindparam("r_curve"), finished_at=bindparam("r_at"),
+                   lease_expires_at=None, error=None, node_id=bindparam("r_node")))
+
+
+def record_results(*, session: Session, results: Sequence[tuple[int, TrialResult, str | None]]) -> int:
+    """Store finished trials (id, result, node) in one statement executed for all of them (the
+    ORM's per-row UPDATE was most of a dispatcher's time on tiny trials); a trial already done
+    is left as it is. How many were stored (a driver may count an executemany loosely: exact for one)."""
+    if not results:
+        return 0
+    now = utcnow()
+    rows = [{"trial_id": tid, "r_return": r.total_return, "r_events": r.events, "r_seconds": r.seconds,
+             "r_curve": np.asarray(r.curve, dtype="<f8").tobytes(), "r_at": now, "r_node": node}
+            for tid, r, node in results]
+    return _changed(session.connection().execute(_RECORD, rows))
 
 
 def record_failure(*, session: Session, trial_id: int, error: str) -> bool:

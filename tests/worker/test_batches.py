@@ -4,6 +4,7 @@ it and stores none twice."""
 
 import os
 import signal
+import threading
 
 import pytest
 
@@ -49,7 +50,7 @@ def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
 def test_a_long_trial_goes_alone_and_little_work_is_spread_over_every_free_slot(monkeypatch):
     long = claimed(3, 1_000_000)  # 2 s each, over the batch's 0.25 s
     assert packed(monkeypatch, long, capacity=4) == [[1], [2], [3]]
-    few = claimed(8, 1000)  # 8 ms of work: 2 trials to each of 4 slots, not 8 in one task
+    few = claimed(8, 1000)  # 24 ms of work: 2 trials to each of 4 slots, not 8 in one task
     assert packed(monkeypatch, few, capacity=4) == [[1, 2], [3, 4], [5, 6], [7, 8]]
     assert packed(monkeypatch, claimed(10, 100), capacity=4, max_batch=2) == [[1, 2], [3, 4], [5, 6], [7, 8]]
 
@@ -78,17 +79,15 @@ def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_
     monkeypatch.setattr("worker.dispatcher.run_trials_task", traced_task(folder))
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
-        pid, batch = wait_until("a batch of several trials in flight",
-                                lambda: [a for a in attempts(folder) if len(a[1]) > 1], timeout=120, every=0.01)[0]
-        victims = [trial_id for trial_id, _ in batch]
-        done_before = {t["trial_id"] for t in client.get(f"/sweeps/{sid}/trials").json()["trials"]
-                       if t["status"] == "done"}
+        # a batch of a tenth of a second or more (ten trials), killed the moment it starts: a
+        # batch of two, or a look at the API first, could end before the kill lands
+        pid, batch = wait_until("a batch of ten trials or more in flight",
+                                lambda: [a for a in attempts(folder) if len(a[1]) >= 10], timeout=120, every=0.01)[0]
         os.kill(pid, signal.SIGKILL)
+        victims = [trial_id for trial_id, _ in batch]
         s = wait_done(client.get, sid)
         trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]
-    assert len(victims) > 1
-    assert not set(victims) <= done_before, "the batch had finished before its worker was killed"
-    # the killed batch ran again in another worker process
+    # it was killed mid-batch: the batch ran again in another worker process
     assert sum(batch == trials_of for _, trials_of in attempts(folder)) == 2
     assert s["status"] == "done" and s["progress"]["done"] == 400 == len(trials)
     assert len({(t["config_id"], t["seed"]) for t in trials}) == 400
@@ -97,3 +96,37 @@ def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_
         if t["trial_id"] in victims:
             local = core.run_trial("mountaincar", "ac", t["params"], 5_000, t["seed"], 10)
             assert (local.total_return, local.events) == (t["total_return"], t["events"])
+
+
+def test_a_submit_wakes_an_idle_dispatcher_in_the_same_process(local_ray, tmp_path):
+    """An idle dispatcher polls the database every ``poll_seconds``; a submit through a service in
+    its process nudges it, so that a sweep does not wait for the poll (here a minute: it would
+    miss the deadline without the nudge)."""
+    from service.cli.local import LocalService
+    from service.settings import Settings
+    from service.store.engine import Store
+    from service.store.migrate import upgrade
+    from worker.dispatcher import DispatcherThread
+
+    db = f"sqlite:///{tmp_path / 'nudge.db'}"
+    upgrade(db)
+    store = Store.open(db, pool_size=2)
+    idle = threading.Event()
+
+    class Nudge(threading.Event):
+        def wait(self, timeout=None):  # noqa: ANN001, ANN202 - threading.Event's
+            idle.set()
+            return super().wait(timeout)
+
+    thread = DispatcherThread(Dispatcher(store.writes, poll_seconds=60.0, exclusive=True, _nudged=Nudge()))
+    thread.start()
+    try:
+        wait_until("the dispatcher idles (nothing to claim)", idle.is_set, timeout=30)
+        service = LocalService(store, Settings(db=db), after_submit=thread.dispatcher.nudge)
+        sweep_id = service.submit({"name": "nudged", "env": "mountaincar", "algorithm": "ac", "steps": 100,
+                                   "seeds": 2})["id"]
+        wait_until("the nudged sweep is done", lambda: service.sweep(sweep_id)["status"] == "done", timeout=30)
+    finally:
+        thread.join(timeout=10)
+        store.close()
+    assert not thread.thread.is_alive()  # join's nudge ended the minute-long idle wait at once

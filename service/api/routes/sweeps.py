@@ -66,6 +66,8 @@ async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep)
     configs, seeds = await anyio.to_thread.run_sync(lambda: expand(spec, max_trials=settings.max_trials))
     sweep = await writing(request, lambda s: queue.enqueue_sweep(
         session=s, name=spec.name, spec=spec.model_dump(mode="json"), configs=configs, seeds=seeds))
+    if after_submit := getattr(request.app.state, "after_submit", None):  # a dispatcher in this process
+        after_submit()
     return Created(id=sweep.id, n_configs=len(configs), n_trials=len(configs) * len(seeds))
 
 
