@@ -12,7 +12,22 @@ from datetime import datetime, timedelta
 from typing import Any, cast
 
 import numpy as np
-from sqlalchemy import CursorResult, Result, Table, and_, bindparam, exists, func, insert, literal, select, update
+from sqlalchemy import (
+    CursorResult,
+    Result,
+    Table,
+    and_,
+    bindparam,
+    exists,
+    func,
+    insert,
+    literal,
+    select,
+    text,
+    true,
+    union_all,
+    update,
+)
 from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.orm import Session, aliased
 
@@ -22,6 +37,8 @@ from service.store.models import Config, Sweep, SweepConfig, SweepStatus, SweepT
 from service.store.specs import ExpandedConfig
 
 CHUNK = 5000
+SEED_CHUNK = 400
+ANALYZE_AFTER = 50_000  # trials enqueued at once after which PostgreSQL's statistics are renewed
 
 
 @dataclass(frozen=True)
@@ -68,11 +85,15 @@ def enqueue_sweep(
     config_ids = [ids[h] for h in hashes]
     session.execute(insert(SweepConfig), [{"sweep_id": sweep.id, "config_id": cid, "position": p}
                                           for p, cid in enumerate(config_ids)])
-    trial_rows = [{"config_id": cid, "seed": s, "status": TrialStatus.pending, "attempts": 0}
-                  for cid in config_ids for s in seeds]
-    stmt = _insert(session, Trial).on_conflict_do_nothing(index_elements=["config_id", "seed"])
-    for i in range(0, len(trial_rows), CHUNK):
-        session.execute(stmt, trial_rows[i : i + CHUNK])
+    # every (configuration, seed) made by the database itself, SEED_CHUNK seeds a statement (SQLite
+    # joins at most 500 selects in one union): rows sent one by one took 48 s for a million on PostgreSQL
+    for i in range(0, len(seeds), SEED_CHUNK):
+        some = union_all(*(select(literal(s).label("seed")) for s in seeds[i : i + SEED_CHUNK])).cte("seeds")
+        pairs = (select(SweepConfig.config_id, some.c.seed, literal(TrialStatus.pending.value), literal(0))
+                 .select_from(SweepConfig).join(some, true())  # every configuration with every seed
+                 .where(SweepConfig.sweep_id == sweep.id))
+        session.execute(_insert(session, Trial).from_select(["config_id", "seed", "status", "attempts"], pairs)
+                        .on_conflict_do_nothing(index_elements=["config_id", "seed"]))
     seed_filter = _seed_filter(seeds)
     members = (select(literal(sweep.id), Trial.id)
                .join(SweepConfig, and_(SweepConfig.config_id == Trial.config_id, SweepConfig.sweep_id == sweep.id))
@@ -82,6 +103,10 @@ def enqueue_sweep(
     session.execute(update(Trial)
                     .where(Trial.id.in_(in_sweep), Trial.status.in_([TrialStatus.failed, TrialStatus.cancelled]))
                     .values(status=TrialStatus.pending, error=None, worker=None, lease_expires_at=None))
+    if session.get_bind().dialect.name == "postgresql" and len(configs) * len(seeds) >= ANALYZE_AFTER:
+        # the planner's row counts, now: with a table it believes near empty it claims by sorting
+        # every pending trial (1.2 s a claim at a million) instead of walking the (status, id) index
+        session.execute(text("ANALYZE trial, sweep_trial"))
     refresh_sweep_status(session=session, sweep_id=sweep.id)
     return sweep
 
@@ -236,13 +261,30 @@ def derive_status(stored: str, p: dict[str, int]) -> SweepStatus:
     return SweepStatus.pending
 
 
+def _any(session: Session, sweep_id: int, *statuses: TrialStatus) -> bool:
+    return bool(session.scalar(select(exists().where(
+        SweepTrial.sweep_id == sweep_id, SweepTrial.trial_id == Trial.id, Trial.status.in_(statuses)))))
+
+
+def current_status(session: Session, sweep_id: int, stored: str) -> SweepStatus:
+    """``derive_status``'s answer from at most three EXISTS probes, not a count of every trial
+    (0.4 s on SQLite and 1.4 s on PostgreSQL for a million, after every batch of results)."""
+    if stored == SweepStatus.cancelled:
+        return SweepStatus.cancelled
+    if not _any(session, sweep_id, TrialStatus.pending, TrialStatus.running):
+        return SweepStatus.failed if _any(session, sweep_id, TrialStatus.failed) else SweepStatus.done
+    if _any(session, sweep_id, TrialStatus.running, TrialStatus.done, TrialStatus.failed):
+        return SweepStatus.running
+    return SweepStatus.pending
+
+
 def refresh_sweep_status(*, session: Session, sweep_id: int, counts: dict[str, int] | None = None) -> SweepStatus:
     """Store a sweep's status as its trials now make it (the writers call this: enqueue and
     the dispatcher); ``counts``: its ``progress``, when the caller has it already."""
     sweep = session.get(Sweep, sweep_id)
     if sweep is None:
         raise NotFound(f"sweep {sweep_id} not found")
-    status = derive_status(sweep.status, counts or progress(session=session, sweep_id=sweep_id))
+    status = derive_status(sweep.status, counts) if counts else current_status(session, sweep_id, sweep.status)
     if status != sweep.status:
         sweep.status = status
         if status in (SweepStatus.done, SweepStatus.failed):

@@ -11,6 +11,7 @@ from sqlalchemy.orm import Session
 
 from core import stats
 from service.errors import NotFound, Unprocessable
+from service.store.engine import driver_rows
 from service.store.models import Config, SweepConfig, SweepTrial, Trial, TrialStatus
 
 
@@ -27,17 +28,18 @@ def sweep_samples(*, session: Session, sweep_id: int) -> list[ConfigSamples]:
     configs = session.execute(
         select(Config.id, Config.params).join(SweepConfig, SweepConfig.config_id == Config.id)
         .where(SweepConfig.sweep_id == sweep_id).order_by(SweepConfig.position)).all()
-    rows = session.execute(
-        select(Trial.config_id, Trial.total_return, Trial.events)
-        .join(SweepTrial, SweepTrial.trial_id == Trial.id)
-        .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done)
-        .order_by(Trial.config_id, Trial.seed)).all()
-    by_config: dict[int, tuple[list[float], list[int]]] = {cid: ([], []) for cid, _ in configs}
-    for cid, ret, ev in rows:
-        by_config[cid][0].append(ret)
-        by_config[cid][1].append(ev)
-    return [ConfigSamples(cid, params, np.array(by_config[cid][0], dtype=float),
-                          np.array(by_config[cid][1], dtype=float)) for cid, params in configs]
+    rows = driver_rows(session, select(Trial.config_id, Trial.total_return, Trial.events)
+                       .join(SweepTrial, SweepTrial.trial_id == Trial.id)
+                       .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done.value)
+                       .order_by(Trial.config_id, Trial.seed))
+    empty = np.empty(0)
+    by_config: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+    if rows:
+        ids, returns, events = np.array(rows, dtype=float).T
+        starts = np.flatnonzero(np.diff(ids, prepend=ids[0] - 1))  # the rows come sorted by configuration
+        for cid, r, e in zip(ids[starts], np.split(returns, starts[1:]), np.split(events, starts[1:]), strict=True):
+            by_config[int(cid)] = (r, e)
+    return [ConfigSamples(cid, params, *by_config.get(cid, (empty, empty))) for cid, params in configs]
 
 
 def summarize(samples: list[ConfigSamples]) -> list[dict[str, Any]]:
