@@ -136,6 +136,26 @@ def significance_summary(data: SweepData) -> str:
     return text + "."
 
 
+def sensitivity_summary(data: SweepData) -> str:
+    """Per swept parameter (Patterson et al. 2024): the best mean among the configurations having
+    each of its values (the other parameters tuned), and the spread of those bests with its
+    bootstrap interval (the seeds resampled, the best chosen again in every resample)."""
+    by_id = returns_by_config(data)
+    names = sorted({k for c in data.configs for k in c["params"]})  # the service's seed: the name's place
+    lines = [f"| parameter | spread of the best means [{LEVEL:.0%}] | best mean per value |", "|---|---|---|"]
+    for name, values in grid_axes(data.spec):
+        if len(values) < 2:
+            continue
+        groups = [[by_id.get(c["config_id"], []) for c in data.configs if c["params"][name] == v] for v in values]
+        s = stats.sensitivity([[np.array(r) for r in g] for g in groups], "mean", LEVEL, REPS,
+                              seed=(0, data.sweep_id, names.index(name)))
+        spread = "-" if s.spread.estimate is None else f"{s.spread.estimate:.1f} {_interval(s.spread)}"
+        per_value = ", ".join(f"{_value(v)}: {'-' if i.estimate is None else f'{i.estimate:.1f}'}"
+                              for v, i in zip(values, s.values, strict=True))
+        lines.append(f"| {name} | {spread} | {per_value} |")
+    return "\n".join(lines) if len(lines) > 2 else "The sweep varies one value of each parameter."
+
+
 def extra_measures(data: SweepData) -> str:
     """Reward rate over the final 10 % of steps (from the last curve point at or before 90 %);
     for mountain car the step of the first goal."""
@@ -213,8 +233,10 @@ def curves_figure(name: str, series: list[tuple[str, dict[str, Any]]], steps: in
 
 
 def returns_by_config(data: SweepData) -> dict[int, list[float]]:
+    """Each configuration's done returns in the order of their seeds (the service's order: a
+    resampled interval depends on it)."""
     out: dict[int, list[float]] = {}
-    for t in data.trials:
+    for t in sorted(data.trials, key=lambda t: (t["config_id"], t["seed"])):
         if t["status"] == "done":
             out.setdefault(t["config_id"], []).append(t["total_return"])
     return out
@@ -365,8 +387,9 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str, compariso
                   interval_table(d, "iqm"), ""]
         if d.spec["env"] == "mountaincar":
             parts += ["Goals reached, mean ± standard error:", "", config_table(d, "events_mean"), ""]
-        parts += [significance_summary(d), "", f"![{key}]({fig.name})", "", "Beyond the thesis:", "",
-                  extra_measures(d), ""]
+        parts += [significance_summary(d), "", f"![{key}]({fig.name})", "",
+                  "How much the result depends on each parameter:", "", sensitivity_summary(d), "",
+                  "Beyond the thesis:", "", extra_measures(d), ""]
     written: list[set[str]] = []
     for title, keys, params in comparisons.tables:
         # a comparison of fewer sweeps only stands in for a fuller one that cannot be made

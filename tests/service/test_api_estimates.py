@@ -152,3 +152,21 @@ def test_every_new_field_is_declared(ran):
     assert {"best_improvement", "profiles"} <= set(schemas["Comparison"]["properties"])
     for path in ("/sweeps/{sweep_id}/improvement", "/sweeps/{sweep_id}/profile", "/sweeps/{sweep_id}/sensitivity"):
         assert set(doc["paths"][path]["get"]["responses"]) >= {"200", "404", "422"}
+
+
+def test_the_report_reads_the_same_sensitivity_as_the_service(ran):
+    """The report computes from the trials what /sensitivity serves: the same seeds, the same numbers."""
+    from service.analysis.report import SweepData, sensitivity_summary
+
+    client, sweep_id, _ = ran
+    sweep = client.get(f"/sweeps/{sweep_id}").json()
+    trials = client.get(f"/sweeps/{sweep_id}/trials").json()["trials"]
+    data = SweepData("estimates", sweep_id, sweep["spec"], client.get(f"/sweeps/{sweep_id}/results").json()["configs"],
+                     {"rows": []}, [], trials)
+    with pytest.MonkeyPatch.context() as m:
+        m.setattr("service.analysis.report.REPS", REPS)
+        table = sensitivity_summary(data)
+    served = {p["name"]: p["spread"] for p in client.get(f"/sweeps/{sweep_id}/sensitivity").json()["parameters"]}
+    for name, spread in served.items():
+        row = next(line for line in table.splitlines() if line.startswith(f"| {name} |"))
+        assert f"{spread['estimate']:.1f} [{spread['low']:.1f}, {spread['high']:.1f}]" in row

@@ -40,7 +40,8 @@ def test_the_comparison_table_is_scipy_holm_and_hedges_by_hand():
     configs = [{"config_id": 1, "params": {"alpha_w": 0.1}}, {"config_id": 2, "params": {"alpha_w": 0.01}}]
 
     def trials(x, y):
-        return [{"config_id": c, "status": "done", "total_return": float(v)} for c, s in ((1, x), (2, y)) for v in s]
+        return [{"config_id": c, "seed": i, "status": "done", "total_return": float(v)}
+                for c, s in ((1, x), (2, y)) for i, v in enumerate(s)]
 
     text = algorithm_comparison("t", [sweep("A", "cartpole", 10, configs, trials=trials(a1, a2)),
                                       sweep("B", "cartpole", 10, configs, trials=trials(b1, b2))], ["alpha_w"])
