@@ -199,6 +199,9 @@ def test_compare_and_submit(service, watched):
     shown = page.locator("#best-improvement")
     assert [float(shown.get_attribute(f"data-{k}")) for k in ("probability", "low", "high")] == \
         [expected["best_improvement"][k] for k in ("probability", "low", "high")]
+    by_test = "not different" if not expected["best"]["significant"] else (
+        "A better" if expected["best"]["mean_a"] > expected["best"]["mean_b"] else "B better")
+    assert f"the t-test says {by_test}" in shown.inner_text()
     wait_until("the profiles are drawn", lambda: page.evaluate(
         "() => (document.getElementById('profiles').data || []).length") == 6, timeout=30)
     drawn = page.evaluate("() => document.getElementById('profiles').data.filter(t => t.meta.role === 'profile')"

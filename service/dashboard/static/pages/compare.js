@@ -45,7 +45,7 @@ export async function render(main, params) {
        imp ? h("p", { id: "best-improvement", dataset: { probability: imp.probability, low: imp.low, high: imp.high } },
                `P(a run of A's best beats one of B's best) = ${num(imp.probability, 3)}, `
                + `${imp.level * 100}% interval ${interval(imp.low, imp.high)}: `
-               + (imp.low > 0.5 ? "A is better" : imp.high < 0.5 ? "B is better" : "the interval holds ½: no difference shown"))
+               + `${readings(cmp.best, imp)}.`)
            : null,
        cmp.profiles ? h("div", { class: "card" }, h("h2", {}, "Performance profiles of the two best"), profiles) : null,
        h("h2", {}, "Setting by setting"),
@@ -63,6 +63,15 @@ function bestRow(r, paramsA, paramsB) {
     h("td", { class: "num" }, num(r.mean_a)), h("td", { class: "num" }, num(r.mean_b)),
     h("td", {}, r.test), h("td", { class: "num" }, num(r.p_value)),
     h("td", {}, verdict(r)), h("td", { class: "num improvement" }, num(r.p_improvement, 3)));
+}
+
+/** The interval's verdict on best against best, and whether the t-test's agrees with it. */
+function readings(best, imp) {
+  const byInterval = imp.low > 0.5 ? "A better" : imp.high < 0.5 ? "B better" : "not different";
+  const byTest = best ? verdict(best) : null;
+  const said = byInterval === "not different" ? "the interval holds ½: no difference shown" : `${byInterval[0]} is better`;
+  if (byTest === null) return said;
+  return `${said}; the t-test says ${byTest}: the two readings ${byTest === byInterval ? "agree" : "disagree"}`;
 }
 
 function verdict(r) {
