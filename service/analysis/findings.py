@@ -20,18 +20,21 @@ ALPHA = 0.05
 
 
 Load = Callable[[str, list[str]], dict[str, SweepData]]  # (results subfolder, spec ids) -> their sweeps
+Block = Callable[[Load], str]  # a block's text from the sweeps it loads
 
 
 @dataclass(frozen=True)
 class Reading:
+    """One row of a comparison, read three ways: "A", "B" or "same"."""
     setting: str
     mean_a: float | None
     mean_b: float | None
     p: float
     p_holm: float
-    by_test: str
     improvement: stats.Interval
-    by_interval: str
+    by_test: str  # p < ALPHA
+    by_holm: str  # the Holm-adjusted p < ALPHA
+    by_interval: str  # the interval of P(A > B) excludes 1/2
 
 
 def readings(a: SweepData, b: SweepData, keys: list[str]) -> list[Reading]:
@@ -43,7 +46,9 @@ def readings(a: SweepData, b: SweepData, keys: list[str]) -> list[Reading]:
     out = []
     for (setting, _, _, x, y), c, ph in zip(pairs, comparisons, holm, strict=True):
         imp = improvement_of(x, y)
-        out.append(Reading(setting, c.mean_a, c.mean_b, c.p_value, ph, t_test_reading(c), imp, interval_reading(imp)))
+        by_test = t_test_reading(c)
+        out.append(Reading(setting, c.mean_a, c.mean_b, c.p_value, ph, imp, by_test,
+                           by_test if ph < ALPHA else "same", interval_reading(imp)))
     return out
 
 
@@ -74,10 +79,8 @@ def summary_table(comparisons: list[Compared]) -> str:
              "|---|---|---|---|---|---|"]
     for c in comparisons:
         settings, best = c.rows[:-1], c.rows[-1]
-        holm = [Reading(r.setting, r.mean_a, r.mean_b, r.p, r.p_holm,
-                        r.by_test if r.p_holm < ALPHA else "same", r.improvement, r.by_interval) for r in settings]
         agree = sum(1 for r in c.rows if r.by_test == r.by_interval)
-        lines.append(f"| {c.title}: {c.a} vs {c.b} | {_tally(settings, 'by_test')} | {_tally(holm, 'by_test')} | "
+        lines.append(f"| {c.title}: {c.a} vs {c.b} | {_tally(settings, 'by_test')} | {_tally(settings, 'by_holm')} | "
                      f"{_tally(settings, 'by_interval')} | {best.by_test}, {best.by_interval} | "
                      f"{agree} of {len(c.rows)} |")
     return "\n".join(lines)
@@ -93,9 +96,6 @@ def detail_table(c: Compared) -> str:
         lines.append(f"| {r.setting} | {r.mean_a:.1f} | {r.mean_b:.1f} | {r.p:.3g} | {r.p_holm:.3g} | {r.by_test} | "
                      f"{imp.estimate:.2f} [{imp.low:.2f}, {imp.high:.2f}] | {r.by_interval} |")
     return "\n".join(lines)
-
-
-Block = Callable[[Load], str]
 
 
 def _pairs(folder: str, pairs: list[tuple[str, str, str]]) -> Block:

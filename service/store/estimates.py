@@ -28,13 +28,13 @@ def _chosen(samples: list[ConfigSamples], configs: tuple[int, ...], sweep_id: in
     return [s for s in samples if s.config_id in wanted]
 
 
-def check_size(n_configs: int, max_configs: int, sweep_id: int, what: str) -> None:
+def check_size(n_configs: int, max_configs: int, sweep_id: int, what: str, loc: list[str]) -> None:
     """A 422 for a whole-sweep interval answer past ``max_configs`` (each is thousands of resamples)."""
     if n_configs > max_configs:
         raise Unprocessable(
-            f"sweep {sweep_id} has {n_configs:,} configurations: {what} is computed for up to {max_configs:,} "
-            "at once; ask for some with ?configs=ID,...",
-            [{"loc": ["query", "configs"], "msg": "needed for a sweep this large", "type": "too_large"}])
+            f"sweep {sweep_id} has {n_configs:,} configurations: {what} is computed for sweeps of up to "
+            f"{max_configs:,} (MLSWEEP_MAX_TABLE_CONFIGS); /improvement and /profile?configs= answer for chosen ones",
+            [{"loc": loc, "msg": f"more than {max_configs:,} configurations", "type": "too_large"}])
 
 
 def summaries(*, session: Session, sweep_id: int, estimator: stats.Estimator, level: float, method: stats.Method,
@@ -42,7 +42,7 @@ def summaries(*, session: Session, sweep_id: int, estimator: stats.Estimator, le
     """The sweep's summaries (``results.summaries``), each with its bootstrap interval: of the
     mean or the IQM of its total returns."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
-    check_size(len(samples), max_configs, sweep_id, "an interval per configuration")
+    check_size(len(samples), max_configs, sweep_id, "an interval per configuration", ["query", "ci"])
     rows = summarize(samples)
     for row, s in zip(rows, samples, strict=True):
         row["ci"] = _interval(stats.bootstrap_interval(s.returns, estimator, level, method, reps,
@@ -99,7 +99,7 @@ def sensitivity(*, session: Session, sweep_id: int, estimator: stats.Estimator, 
     """For each swept parameter (one with more than one value among the configurations): per
     value, the best configuration having it, and the spread of those bests (Patterson et al.)."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
-    check_size(len(samples), max_configs, sweep_id, "the sensitivity summary")
+    check_size(len(samples), max_configs, sweep_id, "the sensitivity summary", ["path", "sweep_id"])
     names = sorted({k for s in samples for k in s.params})
     parameters = []
     for name in names:
