@@ -98,7 +98,9 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, cluster
                     break
             except httpx.HTTPError:
                 time.sleep(0.5)
-        spec = {"name": "cluster", "env": "mountaincar", "algorithm": "catv", "steps": 150_000, "seeds": 8,
+        # 32 trials of about half a second: enough left to run after both nodes have finished some,
+        # the second is stopped and 2 s have passed (16 once all ended by then, in a loaded full run)
+        spec = {"name": "cluster", "env": "mountaincar", "algorithm": "catv", "steps": 150_000, "seeds": 16,
                 "grid": {"epsilon": [0.0, 0.1]}, "curve_points": 10}
         sid = httpx.post(url + "/sweeps", json=spec).json()["id"]
 
@@ -125,8 +127,8 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, cluster
             if p is not None:
                 stop(p)
     done_before = {t["trial_id"] for t in before if t["status"] == "done"}
-    assert len(after) == 16 and all(t["status"] == "done" for t in after)
-    assert len({(t["config_id"], t["seed"]) for t in after}) == 16  # none lost, none twice
+    assert len(after) == 32 and all(t["status"] == "done" for t in after)
+    assert len({(t["config_id"], t["seed"]) for t in after}) == 32  # none lost, none twice
     nodes = {t["node_id"] for t in after}
     assert len(nodes) == 2  # trials ran on both nodes
     late = [t for t in after if t["trial_id"] not in done_before]
@@ -136,4 +138,4 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, cluster
         dispatchers = conn.execute(text("SELECT count(DISTINCT worker) FROM trial")).scalar()
         done = conn.execute(text("SELECT count(*) FROM trial WHERE status = 'done'")).scalar()
     engine.dispose()
-    assert dispatchers == 2 and done == 16
+    assert dispatchers == 2 and done == 32
