@@ -92,12 +92,23 @@ class Dispatcher:
     _last_try: float = 0.0
     _capacity: tuple[int, float] | None = None  # (capacity, when it was looked up)
     _last_estimate: float | None = None  # of the last trial claimed
-    _nudged: threading.Event = field(default_factory=threading.Event)
+    _stopping: threading.Event = field(default_factory=threading.Event)
+    _nudged: threading.Event = field(default_factory=threading.Event)  # ends an idle wait early
 
     def nudge(self) -> None:
         """New work is in the database: claim now instead of at the end of the idle wait (an API
         in this process calls it after a submit)."""
         self._nudged.set()
+
+    def stop(self) -> None:
+        """End ``run`` at once, from its idle wait too; trials in flight are left to their lease
+        (safe in a signal handler)."""
+        self._stopping.set()
+        self._nudged.set()
+
+    def stopped(self, timeout: float = 0.0) -> bool:
+        """Whether ``stop`` was called, waiting up to ``timeout`` seconds for it."""
+        return self._stopping.wait(timeout)
 
     def capacity(self) -> int:
         """Tasks to keep in flight: about twice the cluster's CPUs, looked up again every
@@ -115,14 +126,14 @@ class Dispatcher:
         if n:
             log.info("requeued %d trials left running by a stopped dispatcher", n)
 
-    def run(self, stop: threading.Event) -> None:
-        """Dispatch until ``stop`` is set; trials still in flight then are left to their lease.
+    def run(self) -> None:
+        """Dispatch until ``stop`` is called; trials still in flight then are left to their lease.
 
         While the database cannot be reached, trials in flight go on and their results are
         kept (``_unrecorded``) until it answers again; nothing new is claimed meanwhile.
         """
         last_renew = last_requeue = time.monotonic()
-        while not stop.is_set():
+        while not self.stopped():
             capacity = self.capacity()
             self._submit(capacity)
             if self._in_flight:
@@ -266,24 +277,22 @@ class DispatcherThread:
 
     def __init__(self, dispatcher: Dispatcher) -> None:
         self.dispatcher = dispatcher
-        self.stop = threading.Event()
         self.thread = threading.Thread(target=self._run, name="dispatcher", daemon=True)
 
     def _run(self) -> None:
         self.dispatcher.recover()
-        while not self.stop.is_set():
+        while not self.dispatcher.stopped():
             try:
-                self.dispatcher.run(self.stop)
+                self.dispatcher.run()
             except Exception:  # a database hiccup must not end the service's dispatching
                 log.exception("dispatcher failed; restarting in 2 s")
-                self.stop.wait(2.0)
+                self.dispatcher.stopped(2.0)
 
     def start(self) -> None:
         self.thread.start()
 
     def join(self, timeout: float | None = None) -> None:
-        self.stop.set()
-        self.dispatcher.nudge()  # out of its idle wait
+        self.dispatcher.stop()
         self.thread.join(timeout)
 
 

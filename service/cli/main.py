@@ -99,7 +99,6 @@ def is_loopback(host: str) -> bool:
 
 def cmd_worker(args: argparse.Namespace) -> int:
     import signal
-    import threading
 
     from service.store.engine import is_sqlite, make_engine, make_sessionmaker
     from service.store.migrate import upgrade
@@ -111,20 +110,19 @@ def cmd_worker(args: argparse.Namespace) -> int:
               "PostgreSQL (--db postgresql://...) for separate workers.", file=sys.stderr)
         return 2
     upgrade(settings.db)
-    stop = threading.Event()
+    dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, pool_size=2)),
+                            lease_seconds=settings.lease_seconds, exclusive=args.sole_dispatcher)
     # SIGTERM (systemd, docker stop) and Ctrl-C end the loop, and then Ray is shut down, so
     # that an embedded Ray leaves no process behind (also when they come while Ray starts);
     # trials in flight go back to pending by their lease
     for sig in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(sig, lambda *_: stop.set())
+        signal.signal(sig, lambda *_: dispatcher.stop())
     try:
         start_ray(args.ray_address)
-        dispatcher = Dispatcher(make_sessionmaker(make_engine(settings.db, pool_size=2)),
-                                lease_seconds=settings.lease_seconds, exclusive=args.sole_dispatcher)
         dispatcher.recover()
         print(f"mlsweep worker {dispatcher.name}: dispatching from {settings.db.split('@')[-1]}",
               file=sys.stderr, flush=True)
-        dispatcher.run(stop)
+        dispatcher.run()
     finally:
         stop_ray()
     print(f"mlsweep worker {dispatcher.name}: stopped", file=sys.stderr, flush=True)
