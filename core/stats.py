@@ -41,7 +41,7 @@ import warnings
 from collections.abc import Callable, Hashable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import combinations
-from typing import Literal, TypeVar
+from typing import Any, Literal, TypeVar
 
 import numpy as np
 from scipy import special, stats
@@ -230,9 +230,19 @@ class Profile:
 @dataclass(frozen=True)
 class Sensitivity:
     """How much a result depends on one parameter: per value, the best configuration's
-    estimate (the other parameters tuned), and the spread of those across the values."""
+    estimate (the other parameters tuned) and which of its group that is, and the spread of
+    those estimates across the values."""
     values: list[Interval]
+    best: list[int | None]  # per value, the best configuration's place in its group (None: none ran)
     spread: Interval
+
+
+@dataclass(frozen=True)
+class ParameterSensitivity:
+    name: str
+    values: list[Any]
+    groups: list[list[int]]  # per value, the places of the configurations that have it
+    result: Sensitivity
 
 
 def iqm(scores: Sequence[float] | np.ndarray) -> float | None:
@@ -272,6 +282,13 @@ def bootstrap_distribution(scores: Sequence[float] | np.ndarray, estimator: Esti
     return ESTIMATORS[estimator](_resample(x, reps, np.random.default_rng(seed)), axis=-1)
 
 
+def _tails(level: float) -> tuple[float, float]:
+    """The quantiles that bound a two-sided interval of confidence ``level``."""
+    if not 0 < level < 1:
+        raise ValueError("level must be in (0, 1)")
+    return (1 - level) / 2, (1 + level) / 2
+
+
 def _quantiles(values: np.ndarray, lower: float, upper: float) -> tuple[float, float]:
     low, high = np.quantile(values, [lower, upper])
     return float(low), float(high)
@@ -289,7 +306,7 @@ def _bca_levels(x: np.ndarray, estimate: float, boot: np.ndarray, estimator: Est
     if spread == 0 or not np.isfinite(z0):
         return None
     a = np.sum(u**3) / (6 * spread**1.5)
-    z = special.ndtri((1 - level) / 2)
+    z = special.ndtri(_tails(level)[0])
     levels = [special.ndtr(z0 + (z0 + q) / (1 - a * (z0 + q))) for q in (z, -z)]
     return (float(levels[0]), float(levels[1])) if np.all(np.isfinite(levels)) else None
 
@@ -298,8 +315,7 @@ def bootstrap_interval(scores: Sequence[float] | np.ndarray, estimator: Estimato
                        method: Method = "percentile", reps: int = 2000, seed: Seed = 0) -> Interval:
     """The estimator over the runs (all tasks together) and its bootstrap confidence interval:
     the stratified percentile interval (rliable's) or BCa (one task only)."""
-    if not 0 < level < 1:
-        raise ValueError("level must be in (0, 1)")
+    levels = _tails(level)
     x = _runs_by_tasks(scores)
     if x.size == 0:
         return Interval(None, None, None)
@@ -307,7 +323,6 @@ def bootstrap_interval(scores: Sequence[float] | np.ndarray, estimator: Estimato
     boot = bootstrap_distribution(x, estimator, reps, seed)
     if np.ptp(boot) == 0:
         return Interval(estimate, estimate, estimate)
-    levels = ((1 - level) / 2, (1 + level) / 2)
     if method == "bca":
         if x.shape[1] != 1:
             raise ValueError("BCa is defined here for one task's runs")
@@ -342,7 +357,7 @@ def improvement_interval(x: Sequence[float] | np.ndarray, y: Sequence[float] | n
     ra = _resample(a, reps, rng).reshape(reps, a.shape[1], -1).transpose(0, 2, 1)
     rb = _resample(b, reps, rng).reshape(reps, b.shape[1], -1).transpose(0, 2, 1)
     boot = _improvement(ra, rb)
-    return Interval(estimate, *_quantiles(boot, (1 - level) / 2, (1 + level) / 2))
+    return Interval(estimate, *_quantiles(boot, *_tails(level)))
 
 
 def thresholds(samples: Sequence[np.ndarray], points: int = 101) -> list[float]:
@@ -366,18 +381,21 @@ def performance_profile(scores: Sequence[float] | np.ndarray, taus: Sequence[flo
         return Profile(t.tolist(), nothing, nothing, nothing)
     fraction = (x.ravel()[:, None] > t).mean(axis=0)
     boot = (_resample(x, reps, np.random.default_rng(seed))[:, :, None] > t).mean(axis=1)
-    low, high = np.quantile(boot, [(1 - level) / 2, (1 + level) / 2], axis=0)
+    low, high = np.quantile(boot, _tails(level), axis=0)
     return Profile(t.tolist(), fraction.tolist(), low.tolist(), high.tolist())
 
 
 def _best_of(configs: Sequence[np.ndarray], estimator: Estimator, reps: int,
-             rng: np.random.Generator) -> tuple[float, np.ndarray] | None:
-    """The best configuration's estimate, and the best of them in each resample (None if none ran)."""
-    ran = [_runs_by_tasks(c) for c in configs if np.size(c)]
+             rng: np.random.Generator) -> tuple[int, float, np.ndarray] | None:
+    """The best configuration's place and estimate (the first on ties), and the best of them in
+    each resample (None if none ran)."""
+    ran = [(i, _runs_by_tasks(c)) for i, c in enumerate(configs) if np.size(c)]
     if not ran:
         return None
-    estimate = max(float(ESTIMATORS[estimator](c.ravel())) for c in ran)
-    return estimate, np.max([ESTIMATORS[estimator](_resample(c, reps, rng), axis=-1) for c in ran], axis=0)
+    estimates = [float(ESTIMATORS[estimator](c.ravel())) for _, c in ran]
+    top = int(np.argmax(estimates))
+    boots = [ESTIMATORS[estimator](_resample(c, reps, rng), axis=-1) for _, c in ran]
+    return ran[top][0], estimates[top], np.max(boots, axis=0)
 
 
 def sensitivity(groups: Sequence[Sequence[np.ndarray]], estimator: Estimator = "mean", level: float = 0.95,
@@ -386,13 +404,36 @@ def sensitivity(groups: Sequence[Sequence[np.ndarray]], estimator: Estimator = "
     the best configuration's estimate, and max − min of those across the values; intervals by
     resampling every configuration's runs, the best chosen again in every resample (a spread
     needs two values that ran)."""
+    levels = _tails(level)
     rng = np.random.default_rng(seed)
     bests = [_best_of(configs, estimator, reps, rng) for configs in groups]
-    levels = ((1 - level) / 2, (1 + level) / 2)
-    values = [Interval(b[0], *_quantiles(b[1], *levels)) if b else Interval(None, None, None) for b in bests]
+    values = [Interval(b[1], *_quantiles(b[2], *levels)) if b else Interval(None, None, None) for b in bests]
+    places = [b[0] if b else None for b in bests]
     known = [b for b in bests if b]
     if len(known) < 2:
-        return Sensitivity(values, Interval(None, None, None))
-    boots = np.array([boot for _, boot in known])
-    spread = max(e for e, _ in known) - min(e for e, _ in known)
-    return Sensitivity(values, Interval(spread, *_quantiles(boots.max(axis=0) - boots.min(axis=0), *levels)))
+        return Sensitivity(values, places, Interval(None, None, None))
+    boots = np.array([boot for _, _, boot in known])
+    spread = max(e for _, e, _ in known) - min(e for _, e, _ in known)
+    return Sensitivity(values, places, Interval(spread, *_quantiles(boots.max(axis=0) - boots.min(axis=0), *levels)))
+
+
+def parameter_sensitivity(params: Sequence[Mapping[str, Any]], samples: Sequence[np.ndarray],
+                          estimator: Estimator = "mean", level: float = 0.95, reps: int = 2000,
+                          seed: Sequence[int] = (0,)) -> list[ParameterSensitivity]:
+    """``sensitivity`` of every parameter with more than one value among configurations
+    ``params`` (whose runs are ``samples``), in the order of the names, its values in the order
+    they first appear; each resampled from ``(*seed, the name's place among all the names)``,
+    so that a parameter's answer does not depend on which others vary."""
+    names = sorted({name for p in params for name in p})
+    out = []
+    for place, name in enumerate(names):
+        values: list[Any] = []
+        for p in params:
+            if p.get(name) not in values:
+                values.append(p.get(name))
+        if len(values) < 2:
+            continue
+        groups = [[i for i, p in enumerate(params) if p.get(name) == v] for v in values]
+        result = sensitivity([[samples[i] for i in g] for g in groups], estimator, level, reps, seed=(*seed, place))
+        out.append(ParameterSensitivity(name, values, groups, result))
+    return out

@@ -141,17 +141,16 @@ def sensitivity_summary(data: SweepData) -> str:
     each of its values (the other parameters tuned), and the spread of those bests with its
     bootstrap interval (the seeds resampled, the best chosen again in every resample)."""
     by_id = returns_by_config(data)
-    names = sorted({k for c in data.configs for k in c["params"]})  # the service's seed: the name's place
+    found = {p.name: p for p in stats.parameter_sensitivity(
+        [c["params"] for c in data.configs], [np.array(by_id.get(c["config_id"], [])) for c in data.configs],
+        "mean", LEVEL, REPS, seed=(0, data.sweep_id))}  # the service's seeds: its numbers
     lines = [f"| parameter | spread of the best means [{LEVEL:.0%}] | best mean per value |", "|---|---|---|"]
-    for name, values in grid_axes(data.spec):
-        if len(values) < 2:
-            continue
-        groups = [[by_id.get(c["config_id"], []) for c in data.configs if c["params"][name] == v] for v in values]
-        s = stats.sensitivity([[np.array(r) for r in g] for g in groups], "mean", LEVEL, REPS,
-                              seed=(0, data.sweep_id, names.index(name)))
-        spread = "-" if s.spread.estimate is None else f"{s.spread.estimate:.1f} {_interval(s.spread)}"
+    for name in (n for n, _ in grid_axes(data.spec) if n in found):
+        p = found[name]
+        s = p.result.spread
+        spread = "-" if s.estimate is None else f"{s.estimate:.1f} {_interval(s)}"
         per_value = ", ".join(f"{_value(v)}: {'-' if i.estimate is None else f'{i.estimate:.1f}'}"
-                              for v, i in zip(values, s.values, strict=True))
+                              for v, i in zip(p.values, p.result.values, strict=True))
         lines.append(f"| {name} | {spread} | {per_value} |")
     return "\n".join(lines) if len(lines) > 2 else "The sweep varies one value of each parameter."
 

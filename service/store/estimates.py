@@ -100,31 +100,15 @@ def sensitivity(*, session: Session, sweep_id: int, estimator: stats.Estimator, 
     value, the best configuration having it, and the spread of those bests (Patterson et al.)."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     check_size(len(samples), max_configs, sweep_id, "the sensitivity summary", ["path", "sweep_id"])
-    names = sorted({k for s in samples for k in s.params})
     parameters = []
-    for name in names:
-        values: list[Any] = []
-        for s in samples:
-            if s.params.get(name) not in values:
-                values.append(s.params.get(name))
-        if len(values) < 2:
-            continue
-        groups = [[s for s in samples if s.params.get(name) == v] for v in values]
-        result = stats.sensitivity([[s.returns for s in g] for g in groups], estimator, level, reps,
-                                   seed=(SEED, sweep_id, names.index(name)))
-        rows = []
-        for value, group, interval in zip(values, groups, result.values, strict=True):
-            best = _best_config(group, estimator)
-            rows.append({"value": value, "config_id": best, **_interval(interval)})
-        parameters.append({"name": name, "values": rows, "spread": _interval(result.spread)})
+    for p in stats.parameter_sensitivity([s.params for s in samples], [s.returns for s in samples], estimator,
+                                         level, reps, seed=(SEED, sweep_id)):
+        rows = [{"value": value, "config_id": None if best is None else samples[group[best]].config_id,
+                 **_interval(interval)}
+                for value, group, best, interval in zip(p.values, p.groups, p.result.best, p.result.values,
+                                                        strict=True)]
+        parameters.append({"name": p.name, "values": rows, "spread": _interval(p.result.spread)})
     return {"estimator": estimator, "level": level, "parameters": parameters}
-
-
-def _best_config(group: list[ConfigSamples], estimator: stats.Estimator) -> int | None:
-    ran = [s for s in group if len(s.returns)]
-    if not ran:
-        return None
-    return max(ran, key=lambda s: float(stats.ESTIMATORS[estimator](s.returns))).config_id
 
 
 def best_against_best(*, session: Session, sweep_a: int, sweep_b: int, level: float, reps: int,
