@@ -13,19 +13,13 @@ from sqlalchemy.orm import Session
 
 from core import stats
 from service.errors import Unprocessable
-from service.store.results import ConfigSamples, check_known, summarize, sweep_samples
+from service.store.results import ConfigSamples, chosen_samples, summarize, sweep_samples
 
 SEED = 0  # the first element of every resampling seed; the rest names what is resampled
 
 
 def _interval(i: stats.Interval) -> dict[str, float | None]:
     return asdict(i)
-
-
-def _chosen(samples: list[ConfigSamples], configs: tuple[int, ...], sweep_id: int) -> list[ConfigSamples]:
-    check_known(configs, {s.config_id for s in samples}, sweep_id)
-    wanted = set(configs)
-    return [s for s in samples if s.config_id in wanted]
 
 
 def check_size(n_configs: int, max_configs: int, sweep_id: int, what: str, loc: list[str]) -> None:
@@ -58,7 +52,8 @@ def improvement_between(x: ConfigSamples, y: ConfigSamples, *, level: float, rep
 
 
 def improvement(*, session: Session, sweep_id: int, a: int, b: int, level: float, reps: int) -> dict[str, Any]:
-    samples = {s.config_id: s for s in _chosen(sweep_samples(session=session, sweep_id=sweep_id), (a, b), sweep_id)}
+    samples = {s.config_id: s for s in chosen_samples(sweep_samples(session=session, sweep_id=sweep_id), (a, b),
+                                                      sweep_id)}
     return improvement_between(samples[a], samples[b], level=level, reps=reps)
 
 
@@ -90,7 +85,7 @@ def profiles(chosen: list[ConfigSamples], *, level: float, reps: int, points: in
 
 def sweep_profiles(*, session: Session, sweep_id: int, configs: tuple[int, ...], level: float, reps: int,
                    points: int, low: float | None, high: float | None) -> dict[str, Any]:
-    chosen = _chosen(sweep_samples(session=session, sweep_id=sweep_id), configs, sweep_id)
+    chosen = chosen_samples(sweep_samples(session=session, sweep_id=sweep_id), configs, sweep_id)
     return profiles(chosen, level=level, reps=reps, points=points, low=low, high=high)
 
 
@@ -111,14 +106,14 @@ def sensitivity(*, session: Session, sweep_id: int, estimator: stats.Estimator, 
     return {"estimator": estimator, "level": level, "parameters": parameters}
 
 
-def best_against_best(*, session: Session, sweep_a: int, sweep_b: int, level: float, reps: int,
+def best_against_best(samples_a: list[ConfigSamples], samples_b: list[ConfigSamples], *, level: float, reps: int,
                       points: int) -> dict[str, Any]:
-    """The best configuration of each sweep (by mean): the probability that one beats the other,
-    and their performance profiles over one set of thresholds; None of either if a sweep has no
-    done trial."""
+    """The best configuration of each of two sweeps (by mean): the probability that one beats the
+    other, and their performance profiles over one set of thresholds; None of either if a sweep
+    has no done trial."""
     bests = []
-    for sweep_id in (sweep_a, sweep_b):
-        ran = {s.config_id: s for s in sweep_samples(session=session, sweep_id=sweep_id) if len(s.returns)}
+    for samples in (samples_a, samples_b):
+        ran = {s.config_id: s for s in samples if len(s.returns)}
         bests.append(ran[stats.best({k: s.returns for k, s in ran.items()})] if ran else None)
     x, y = bests
     if x is None or y is None:

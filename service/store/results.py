@@ -83,9 +83,7 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
     among them (grid order), or of the ``top`` by mean (best first; unrun ones never)."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     if configs is not None:
-        check_known(configs, {s.config_id for s in samples}, sweep_id)
-        wanted = set(configs)
-        samples = [s for s in samples if s.config_id in wanted]
+        samples = chosen_samples(samples, configs, sweep_id)
     elif top is not None:
         ran = [s for s in samples if len(s.returns)]
         samples = sorted(ran, key=lambda s: -float(np.mean(s.returns)))[:top]
@@ -101,8 +99,14 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
 
 def compare_sweeps(*, session: Session, sweep_a: int, sweep_b: int, alpha: float = 0.05) -> dict[str, Any]:
     """Every configuration of one sweep against every one of the other, and best against best."""
-    a = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_a)}
-    b = {s.config_id: s.returns for s in sweep_samples(session=session, sweep_id=sweep_b)}
+    return compare_samples(sweep_samples(session=session, sweep_id=sweep_a),
+                           sweep_samples(session=session, sweep_id=sweep_b), alpha)
+
+
+def compare_samples(samples_a: list[ConfigSamples], samples_b: list[ConfigSamples], alpha: float) -> dict[str, Any]:
+    """``compare_sweeps`` of two sweeps' samples, read already."""
+    a = {s.config_id: s.returns for s in samples_a}
+    b = {s.config_id: s.returns for s in samples_b}
     rows = _adjusted([_row(ka, kb, a[ka], b[kb], alpha) for ka in a for kb in b], alpha)
     best = None
     if any(len(v) for v in a.values()) and any(len(v) for v in b.values()):
@@ -134,6 +138,13 @@ def curves(*, session: Session, sweep_id: int, configs: tuple[int, ...] | None =
         out.append({"config_id": cid, "params": params, "n": len(by_config[cid]), "mean": mean.tolist(),
                     "se": se.tolist()})
     return out
+
+
+def chosen_samples(samples: list[ConfigSamples], configs: tuple[int, ...], sweep_id: int) -> list[ConfigSamples]:
+    """The samples of ``configs`` (in the sweep's order), or a 404 naming those not in it."""
+    check_known(configs, {s.config_id for s in samples}, sweep_id)
+    wanted = set(configs)
+    return [s for s in samples if s.config_id in wanted]
 
 
 def check_known(asked: tuple[int, ...], known: set[int], sweep_id: int) -> None:

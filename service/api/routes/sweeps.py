@@ -196,10 +196,10 @@ async def compare(request: Request, cache: CacheDep,
     a, b = (int(x) for x in sweeps.split(","))
     reps = settings.bootstrap_reps
 
-    def both(s: Session) -> dict[str, Any]:
-        return {**results.compare_sweeps(session=s, sweep_a=a, sweep_b=b, alpha=alpha),
-                **estimates.best_against_best(session=s, sweep_a=a, sweep_b=b, level=ci, reps=reps,
-                                              points=PROFILE_POINTS)}
+    def both(s: Session) -> dict[str, Any]:  # each sweep's samples read once, for the tests and the estimates
+        sa, sb = results.sweep_samples(session=s, sweep_id=a), results.sweep_samples(session=s, sweep_id=b)
+        return {**results.compare_samples(sa, sb, alpha),
+                **estimates.best_against_best(sa, sb, level=ci, reps=reps, points=PROFILE_POINTS)}
 
     out = await reading(request, aggregate(cache, ("compare", a, b, alpha, ci, reps), (a, b), both))
     return Comparison(sweeps=[a, b], **out)
