@@ -12,44 +12,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from core import stats
-from service.analysis.report import SweepData, improvement_of, interval_reading, setting_pairs, t_test_reading
+from service.analysis.report import Reading, SweepData, readings
 
 BLOCK = re.compile(r"(<!-- findings: (?P<name>[\w.-]+) -->\n)(?P<body>.*?)(<!-- /findings -->)", re.S)
-ALPHA = 0.05
 
 
 Load = Callable[[str, list[str]], dict[str, SweepData]]  # (results subfolder, spec ids) -> their sweeps
 Block = Callable[[Load], str]  # a block's text from the sweeps it loads
-
-
-@dataclass(frozen=True)
-class Reading:
-    """One row of a comparison, read three ways: "A", "B" or "same"."""
-    setting: str
-    mean_a: float | None
-    mean_b: float | None
-    p: float
-    p_holm: float
-    improvement: stats.Interval
-    by_test: str  # p < ALPHA
-    by_holm: str  # the Holm-adjusted p < ALPHA
-    by_interval: str  # the interval of P(A > B) excludes 1/2
-
-
-def readings(a: SweepData, b: SweepData, keys: list[str]) -> list[Reading]:
-    """Setting by setting (the values of ``keys``), then best against best: a's configuration
-    against b's, both ways of reading; Holm over these rows (the block's family)."""
-    pairs = setting_pairs([a, b], keys)
-    comparisons = [stats.compare(x.returns, y.returns, ALPHA) for _, _, _, x, y in pairs]
-    holm = stats.holm([c.p_value for c in comparisons])
-    out = []
-    for (setting, _, _, x, y), c, ph in zip(pairs, comparisons, holm, strict=True):
-        imp = improvement_of(x, y)
-        by_test = t_test_reading(c)
-        out.append(Reading(setting, c.mean_a, c.mean_b, c.p_value, ph, imp, by_test,
-                           by_test if ph < ALPHA else "same", interval_reading(imp)))
-    return out
 
 
 def _count(rows: list[Reading], field: str, verdict: str) -> int:
@@ -65,7 +34,7 @@ class Compared:
 
 
 def compared(title: str, a: SweepData, b: SweepData, keys: list[str]) -> Compared:
-    return Compared(title, a.key, b.key, readings(a, b, keys))
+    return Compared(title, a.key, b.key, readings([a, b], keys))
 
 
 def _tally(rows: list[Reading], field: str) -> str:
@@ -92,9 +61,9 @@ def detail_table(c: Compared) -> str:
              "| setting | mean A | mean B | p | Holm p | t-test | P(A > B) [95 %] | interval |",
              "|---|---|---|---|---|---|---|---|"]
     for r in c.rows:
-        imp = r.improvement
-        lines.append(f"| {r.setting} | {r.mean_a:.1f} | {r.mean_b:.1f} | {r.p:.3g} | {r.p_holm:.3g} | {r.by_test} | "
-                     f"{imp.estimate:.2f} [{imp.low:.2f}, {imp.high:.2f}] | {r.by_interval} |")
+        t, imp = r.comparison, r.improvement
+        lines.append(f"| {r.setting} | {t.mean_a:.1f} | {t.mean_b:.1f} | {t.p_value:.3g} | {r.p_holm:.3g} | "
+                     f"{r.by_test} | {imp.estimate:.2f} [{imp.low:.2f}, {imp.high:.2f}] | {r.by_interval} |")
     return "\n".join(lines)
 
 

@@ -270,32 +270,55 @@ def improvement_of(x: Sample, y: Sample) -> stats.Interval:
     return stats.improvement_interval(x.returns, y.returns, LEVEL, REPS, seed=(0, x.config_id, y.config_id))
 
 
+@dataclass(frozen=True)
+class Reading:
+    """One comparison of a table, read three ways: "A", "B" or "same"."""
+    setting: str
+    a: str  # the sweeps' keys
+    b: str
+    comparison: stats.Comparison
+    g: float | None  # Hedges' g
+    p_holm: float  # over the rows of the table (the family)
+    improvement: stats.Interval  # P(A > B)
+    by_test: str  # p < alpha
+    by_holm: str  # the Holm-adjusted p < alpha
+    by_interval: str  # the interval of P(A > B) excludes 1/2
+
+
+def readings(parts: list[SweepData], keys: Sequence[str], alpha: float = 0.05) -> list[Reading]:
+    """Every pair of the sweeps setting by setting, then best against best (``setting_pairs``),
+    each tested, its effect size, Holm-adjusted over all of them, and its probability of improvement."""
+    pairs = setting_pairs(parts, keys)
+    tests = [stats.compare(x.returns, y.returns, alpha) for _, _, _, x, y in pairs]
+    out = []
+    for (setting, i, j, x, y), c, p_holm in zip(pairs, tests, stats.holm([c.p_value for c in tests]), strict=True):
+        imp = improvement_of(x, y)
+        by_test = t_test_reading(c)
+        out.append(Reading(setting, parts[i].key, parts[j].key, c, stats.hedges_g(x.returns, y.returns), p_holm, imp,
+                           by_test, by_test if p_holm < alpha else "same", interval_reading(imp)))
+    return out
+
+
 def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str], alpha: float = 0.05) -> str:
     """Every pair of the sweeps setting by setting, then best against best; with Hedges' g,
     Holm-adjusted p-values and the probability of improvement."""
-    rows = [(setting, parts[i].key, parts[j].key, stats.compare(x.returns, y.returns, alpha),
-             stats.hedges_g(x.returns, y.returns), x, y) for setting, i, j, x, y in setting_pairs(parts, keys)]
-    adjusted = stats.holm([r[3].p_value for r in rows])
+    rows = readings(parts, keys, alpha)
     lines = [f"### {title}", "",
              "| setting | A | B | mean A | mean B | test | p | Holm p | Hedges' g | significant | "
              f"P(A > B) [{LEVEL:.0%}] | by the interval |", "|---" * 12 + "|"]
-    agree, differ = 0, []
-    for (setting, name_a, name_b, c, g, x, y), p_adj in zip(rows, adjusted, strict=True):
+    for r in rows:
+        c, imp = r.comparison, r.improvement
         ma = "-" if c.mean_a is None else f"{c.mean_a:.1f}"
         mb = "-" if c.mean_b is None else f"{c.mean_b:.1f}"
-        gs = "-" if g is None else f"{g:.2f}"
-        imp = improvement_of(x, y)
-        by_test, by_interval = t_test_reading(c), interval_reading(imp)
-        if by_test == by_interval:
-            agree += 1
-        else:
-            differ.append(f"{setting} ({name_a} vs {name_b}: t-test {by_test}, interval {by_interval})")
+        gs = "-" if r.g is None else f"{r.g:.2f}"
         p_imp = "-" if imp.estimate is None else f"{imp.estimate:.2f} {_interval(imp, 2)}"
-        lines.append(f"| {setting} | {name_a} | {name_b} | {ma} | {mb} | {c.variance_test}+{c.test} | {c.p_value:.3g} |"
-                     f" {p_adj:.3g} | {gs} | {'yes' if c.significant else 'no'} | {p_imp} | {by_interval} |")
+        lines.append(f"| {r.setting} | {r.a} | {r.b} | {ma} | {mb} | {c.variance_test}+{c.test} | {c.p_value:.3g} |"
+                     f" {r.p_holm:.3g} | {gs} | {'yes' if c.significant else 'no'} | {p_imp} | {r.by_interval} |")
+    differ = [f"{r.setting} ({r.a} vs {r.b}: t-test {r.by_test}, interval {r.by_interval})"
+              for r in rows if r.by_test != r.by_interval]
     lines += ["", f"Holm's adjustment is over the {len(rows)} tests of this table. Read with intervals (A or B "
               f"better where the {LEVEL:.0%} bootstrap interval of P(A > B) excludes ½), the verdict agrees with "
-              f"the t-test's (p < {alpha}) at {agree} of {len(rows)} comparisons"
+              f"the t-test's (p < {alpha}) at {len(rows) - len(differ)} of {len(rows)} comparisons"
               + (f"; they differ at {'; '.join(differ)}." if differ else ".")]
     return "\n".join(lines)
 
