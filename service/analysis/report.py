@@ -143,7 +143,7 @@ def sensitivity_summary(data: SweepData) -> str:
     by_id = returns_by_config(data)
     found = {p.name: p for p in stats.parameter_sensitivity(
         [c["params"] for c in data.configs], [np.array(by_id.get(c["config_id"], [])) for c in data.configs],
-        "mean", LEVEL, REPS, seed=(0, data.sweep_id))}  # the service's seeds: its numbers
+        "mean", LEVEL, REPS, seed=(0, *sorted(c["config_id"] for c in data.configs)))}  # the service's seeds
     lines = [f"| parameter | spread of the best means [{LEVEL:.0%}] | best mean per value |", "|---|---|---|"]
     for name in (n for n, _ in grid_axes(data.spec) if n in found):
         p = found[name]
@@ -155,29 +155,44 @@ def sensitivity_summary(data: SweepData) -> str:
     return "\n".join(lines) if len(lines) > 2 else "The sweep varies one value of each parameter."
 
 
+def _checkpoints(mean: np.ndarray, steps: int) -> np.ndarray:
+    """The step of each point of a curve of ``len(mean)`` evenly spaced points."""
+    return (np.arange(1, len(mean) + 1) * steps) // len(mean)
+
+
+def final_rate(mean: Sequence[float], steps: int) -> float:
+    """A curve's reward rate over the final 10 % of steps, from the last point at or before 90 %
+    (the start if there is none); a curve point is the mean return per step so far."""
+    m = np.asarray(mean, dtype=float)
+    points = _checkpoints(m, steps)
+    k = min(int(np.searchsorted(points, 0.9 * steps, side="right")) - 1, len(m) - 2)
+    start, total_start = (points[k], m[k] * points[k]) if k >= 0 else (0, 0.0)
+    return float((m[-1] * points[-1] - total_start) / (points[-1] - start))
+
+
+def first_goal(mean: Sequence[float], steps: int) -> int | None:
+    """Mountain car: the first curve point by which the seeds have reached half a goal on
+    average (goals so far = steps so far + return so far); None if none has."""
+    m = np.asarray(mean, dtype=float)
+    points = _checkpoints(m, steps)
+    reached = points + m * points > 0.5
+    return int(points[np.argmax(reached)]) if reached.any() else None
+
+
 def extra_measures(data: SweepData) -> str:
-    """Reward rate over the final 10 % of steps (from the last curve point at or before 90 %);
-    for mountain car the step of the first goal."""
+    """Reward rate over the final 10 % of steps; for mountain car the step of the first goal."""
     steps = data.spec["steps"]
     names = [n for n, _ in grid_axes(data.spec)]
-    lines = ["| configuration | reward rate, final 10 % | first goal by step (median over seeds) |",
+    lines = ["| configuration | reward rate, final 10 % | first goal by step (half a goal on average) |",
              "|---|---|---|"]
     for c in data.curves:
-        mean = np.array(c["mean"])
-        if not len(mean):
+        if not len(c["mean"]):
             continue
-        points = (np.arange(1, len(mean) + 1) * steps) // len(mean)
-        # from the last checkpoint at or before 90 % of the steps (the start if there is none)
-        k = int(np.searchsorted(points, 0.9 * steps, side="right")) - 1
-        k = min(k, len(mean) - 2)
-        start, total_start = (points[k], mean[k] * points[k]) if k >= 0 else (0, 0.0)
-        rate = (mean[-1] * points[-1] - total_start) / (points[-1] - start)
         first = "-"
         if data.spec["env"] == "mountaincar":
-            # goals so far = steps so far + return so far; the first checkpoint with one
-            reached = points + mean * points > 0.5
-            first = f"≤ {int(points[np.argmax(reached)]):,}" if reached.any() else "none"
-        lines.append(f"| {_label(c['params'], names)} | {rate:.4f} | {first} |")
+            step = first_goal(c["mean"], steps)
+            first = "none" if step is None else f"≤ {step:,}"
+        lines.append(f"| {_label(c['params'], names)} | {final_rate(c['mean'], steps):.4f} | {first} |")
     return "\n".join(lines)
 
 

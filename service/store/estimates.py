@@ -97,7 +97,7 @@ def sensitivity(*, session: Session, sweep_id: int, estimator: stats.Estimator, 
     check_size(len(samples), max_configs, sweep_id, "the sensitivity summary", ["path", "sweep_id"])
     parameters = []
     for p in stats.parameter_sensitivity([s.params for s in samples], [s.returns for s in samples], estimator,
-                                         level, reps, seed=(SEED, sweep_id)):
+                                         level, reps, seed=(SEED, *sorted(s.config_id for s in samples))):
         rows = [{"value": value, "config_id": None if best is None else samples[group[best]].config_id,
                  **_interval(interval)}
                 for value, group, best, interval in zip(p.values, p.groups, p.result.best, p.result.values,

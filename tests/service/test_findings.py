@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from service.analysis.findings import BLOCKS
+from service.analysis.findings.measures import num, p, setting, span, value
 from service.cli.main import main
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
@@ -23,7 +24,8 @@ def test_the_committed_findings_are_what_the_committed_databases_say():
 def results(tmp_path):
     """A copy of the results README beside the committed databases (linked, not copied)."""
     shutil.copy(RESULTS / "README.md", tmp_path / "README.md")
-    for folder in ("cartpole", "mountaincar"):
+    for db in RESULTS.glob("*/mlsweep.db"):
+        folder = db.parent.name
         (tmp_path / folder).mkdir()
         (tmp_path / folder / "mlsweep.db").symlink_to(RESULTS / folder / "mlsweep.db")
     return tmp_path
@@ -51,3 +53,11 @@ def test_an_unknown_block_or_a_missing_database_is_a_clear_error(results, capsys
     (results / "cartpole" / "mlsweep.db").unlink()
     assert main(["findings", "--results", str(results), "--check"]) == 2
     assert "no database" in capsys.readouterr().err
+
+
+def test_the_prose_formats_numbers_as_written():
+    assert num(-241.4) == "−241" and num(10440.2) == "10,440" and num(-0.99471, 4) == "−0.9947"
+    assert span([-61.2, -40.4, -55.0]) == "−61 … −40" and span([14.2, 13.8]) == "14"
+    assert value(0.0001) == "1e-4" and value(0.0005) == "5e-4" and value(0.001) == "0.001" and value(0) == "0"
+    assert p(2.4e-09) == "2.4e-9" and p(0.2612) == "0.26"
+    assert setting("alpha_w=0.0001, alpha_theta=0.01") == "α_w 1e-4, α_θ 0.01"

@@ -1,0 +1,148 @@
+"""A sweep's numbers as the results README quotes them: configurations looked up by their
+parameters, the means of a slice of the grid, the pairwise tests among a slice, and the
+formatting of the prose (signed numbers with a true minus, ranges, p-values, Greek names).
+
+``findings`` writes its sentences from these, so that a figure in them is read from the
+database, never typed."""
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from service.analysis.report import SweepData
+
+GREEK = {"alpha_w": "α_w", "alpha_theta": "α_θ", "alpha_w_hat": "α̂_w", "alpha_theta_hat": "α̂_θ",
+         "lambda_w": "λ_w", "lambda_theta": "λ_θ", "epsilon": "ε", "alpha_r": "α_r"}
+
+
+def _matches(params: Mapping[str, Any], where: Mapping[str, Any]) -> bool:
+    """``where`` maps a parameter to its value, or to a tuple of the values allowed."""
+    return all(params[k] in (v if isinstance(v, tuple) else (v,)) for k, v in where.items())
+
+
+@dataclass(frozen=True)
+class Measured:
+    """One sweep's configurations and pairwise tests; ``offset`` is added to every mean
+    (mountain car is quoted in goals: steps + total return)."""
+
+    data: SweepData
+    offset: float = 0.0
+
+    @classmethod
+    def goals(cls, data: SweepData) -> "Measured":
+        return cls(data, float(data.spec["steps"]))
+
+    def configs(self, **where: Any) -> list[dict[str, Any]]:
+        return [c for c in self.data.configs if c["n"] and _matches(c["params"], where)]
+
+    def means(self, **where: Any) -> list[float]:
+        found = self.configs(**where)
+        if not found:
+            raise LookupError(f"{self.data.key}: no configuration with {where}")
+        return [c["mean"] + self.offset for c in found]
+
+    def one(self, **where: Any) -> dict[str, Any]:
+        found = self.configs(**where)
+        if len(found) != 1:
+            raise LookupError(f"{self.data.key}: {len(found)} configurations with {where}, not one")
+        return found[0]
+
+    def mean(self, **where: Any) -> float:
+        return float(self.one(**where)["mean"]) + self.offset
+
+    def best(self) -> dict[str, Any]:
+        return max(self.configs(), key=lambda c: c["mean"])
+
+    def best_mean(self) -> float:
+        return float(self.best()["mean"]) + self.offset
+
+    def worst(self) -> dict[str, Any]:
+        return min(self.configs(), key=lambda c: c["mean"])
+
+    def shown(self, config: dict[str, Any], digits: int = 0) -> str:
+        """A configuration's mean ± se, as quoted."""
+        return f"{num(config['mean'] + self.offset, digits)} ± {num(config['se'], digits)}"
+
+    def setting(self, config: dict[str, Any]) -> str:
+        """The swept parameters of a configuration, in Greek."""
+        return ", ".join(f"{GREEK.get(k, k)} {value(config['params'][k])}" for k in self.data.spec["grid"])
+
+    def pairs(self, where_a: Mapping[str, Any] | None = None,
+              where_b: Mapping[str, Any] | None = None) -> list[dict[str, Any]]:
+        """The sweep's pairwise tests, or those between the configurations of two slices (one
+        slice: the pairs within it)."""
+        rows = self.data.significance["rows"]
+        if where_a is None:
+            return list(rows)
+        params = {c["config_id"]: c["params"] for c in self.data.configs}
+        b = where_a if where_b is None else where_b
+
+        def between(r: dict[str, Any]) -> bool:
+            pa, pb = params[r["a"]], params[r["b"]]
+            return (_matches(pa, where_a) and _matches(pb, b)) or (_matches(pb, where_a) and _matches(pa, b))
+        return [r for r in rows if between(r)]
+
+    def sharing(self, rows: Iterable[dict[str, Any]], name: str) -> int:
+        """How many of the pairs have the same value of ``name``."""
+        params = {c["config_id"]: c["params"] for c in self.data.configs}
+        return sum(1 for r in rows if params[r["a"]][name] == params[r["b"]][name])
+
+
+def significant(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
+    return [r for r in rows if r["significant"]]
+
+
+def same(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
+    return [r for r in rows if not r["significant"]]
+
+
+def num(x: float, digits: int = 0) -> str:
+    """A number as the prose prints it: thousands separated, a true minus sign."""
+    return f"{x:,.{digits}f}".replace("-", "−")
+
+
+def span(values: Iterable[float], digits: int = 0) -> str:
+    """The range of some numbers, low to high (one number if they round alike)."""
+    vs = sorted(values)
+    low, high = num(vs[0], digits), num(vs[-1], digits)
+    return low if low == high else f"{low} … {high}"
+
+
+def _power(text: str) -> str:
+    """1e-04 as 1e-4."""
+    if "e" not in text:
+        return text
+    mantissa, exponent = text.split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def p(x: float) -> str:
+    return _power(f"{x:.2g}")
+
+
+def value(v: Any) -> str:
+    """A parameter's value: small ones as powers of ten (1e-4), the rest as written."""
+    if isinstance(v, float) and 0 < abs(v) < 1e-3:
+        return _power(f"{v:.0e}")
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def params_of(text: str) -> dict[str, float]:
+    """A comparison's setting ("alpha_w=0.0001, alpha_theta=0.01") as parameters."""
+    return {k: float(v) for k, v in (kv.split("=") for kv in text.split(", "))}
+
+
+def setting(text: str) -> str:
+    """A comparison's setting in Greek ("α_w 1e-4, α_θ 0.01")."""
+    return ", ".join(f"{GREEK.get(k, k)} {value(v)}" for k, v in params_of(text).items())
+
+
+def g(x: float | None) -> str:
+    """Hedges' g as quoted."""
+    return "-" if x is None else num(x, 2)
+
+
+def table(header: list[str], rows: list[list[str]]) -> str:
+    """A Markdown table."""
+    return "\n".join(["| " + " | ".join(header) + " |", "|" + "---|" * len(header),
+                      *("| " + " | ".join(r) + " |" for r in rows)])
