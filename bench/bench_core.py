@@ -1,11 +1,14 @@
 """Speed of core.run_trial beside the plain reference, compile and start-up times, and
 the estimated time of the thesis' sweeps (design §7) on this machine.
 
-The estimate runs full-length trials of some of each sweep's own configurations: a
-trial's cost grows with the tiles that change per step, i.e. with what the agent
-learns, so the default parameters (which learn little) would underestimate it.
+Two estimates of the thesis' sweeps, side by side: the one ``mlsweep submit`` prints on an
+empty database (``core.costs`` priors: a cost per step for each environment and algorithm),
+and a measurement of full-length trials of some of each sweep's own configurations (a
+trial's cost grows with the tiles that change per step, i.e. with what the agent learns, so
+the default parameters would underestimate it). The priors are set from that measurement:
+``--calibrate`` prints them, per environment and algorithm, over every sampled configuration.
 
-    .venv/bin/python bench/bench_core.py [--quick]
+    .venv/bin/python bench/bench_core.py [--quick] [--estimate-only] [--calibrate]
 
 Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
 """
@@ -24,6 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
+from core.costs import CostModel  # noqa: E402
 from service.store.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
@@ -69,7 +73,15 @@ def fresh_process_seconds(cache_dir: str) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer and shorter runs")
+    parser.add_argument("--estimate-only", action="store_true", help="only the estimate of the thesis' sweeps")
+    parser.add_argument("--calibrate", action="store_true", help="print the priors the sampled trials measure")
     args = parser.parse_args()
+    if not args.estimate_only:
+        speeds(args)
+    estimate(3 if args.quick else 5, args.calibrate)
+
+
+def speeds(args: argparse.Namespace) -> None:
     repeats = 3 if args.quick else 5
     fast_steps = {"cartpole": 20_000 if args.quick else 50_000,
                   "mountaincar": 100_000 if args.quick else 500_000,
@@ -100,26 +112,45 @@ def main() -> None:
                   f" {f'{goal:,}' if goal else '-':>9s}")
     print("(steps per second, medians; the reference over short runs)")
     print()
+
+
+def estimate(per_sweep: int, calibrate: bool) -> None:
+    """The thesis' sweeps: the priors' estimate (what a submit prints on an empty database) beside
+    full-length trials of ``per_sweep`` of each sweep's configurations (a fixed choice, seed 0)."""
     cpus = os.cpu_count() or 1
-    per_sweep = 1 if args.quick else 3
-    print(f"estimated time of the sweeps of design §7 (specs/thesis): {per_sweep} of each sweep's configurations"
-          " (fixed choice), one full-length trial each")
-    print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'s/trial':>8s} {'core-hours':>11s}")
-    total = 0.0
+    priors = CostModel()
+    for path in SPECS.glob("*.json"):  # compiled (or loaded from the cache) before anything is timed
+        spec = SweepSpec.model_validate_json(path.read_text())
+        core.run_trial(spec.env, spec.algorithm, {}, 10, 0, 1)
+    print(f"estimated work of the sweeps of design §7 (specs/thesis): the priors (as mlsweep submit), and {per_sweep}"
+          " of each sweep's configurations run at full length")
+    print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'s/trial':>8s}"
+          f" {'core-hours':>11s}")
+    total = total_prior = 0.0
     seen: set[str] = set()
+    measured: dict[tuple[str, str], list[float]] = {}  # seconds, steps
     for path in sorted(SPECS.glob("*.json")):
         spec = SweepSpec.model_validate_json(path.read_text())
         configs, seeds = expand(spec, max_trials=10**9)
         chosen = random.Random(path.stem).sample(configs, min(per_sweep, len(configs)))
         seconds = statistics.mean(core.run_trial(c.env, c.algorithm, c.params, c.steps, 0, c.curve_points).seconds
                                   for c in chosen)
+        tally = measured.setdefault((spec.env, spec.algorithm), [0.0, 0])
+        tally[0] += seconds * len(chosen)
+        tally[1] += spec.steps * len(chosen)
         trials = sum(c.hash not in seen for c in configs) * len(seeds)  # a shared configuration runs once
         seen.update(c.hash for c in configs)
+        prior = trials * priors.estimate(spec.env, spec.algorithm, spec.steps)
         total += seconds * trials
-        print(f"{path.stem:24s} {spec.algorithm:10s} {trials:7d} {trials * spec.steps:15,d} {seconds:8.2f}"
-              f" {seconds * trials / 3600:11.2f}")
-    print(f"all sweeps: {total / 3600:.2f} core-hours, {total / 3600 / cpus:.2f} h on {cpus} CPUs"
-          " (goal: under an hour)")
+        total_prior += prior
+        print(f"{path.stem:24s} {spec.algorithm:10s} {trials:7d} {trials * spec.steps:15,d} {prior / 3600:8.2f}"
+              f" {seconds:8.2f} {seconds * trials / 3600:11.2f}")
+    print(f"all sweeps: priors {total_prior / 3600:.2f} core-hours ({total_prior / 3600 / cpus:.2f} h on {cpus} CPUs);"
+          f" sampled {total / 3600:.2f} core-hours ({total / 3600 / cpus:.2f} h on {cpus} CPUs; goal: 40 min)")
+    if calibrate:
+        print("per-step costs the sampled trials measured (core.costs.PRIOR_PER_STEP):")
+        for (env, algorithm), (seconds, steps) in sorted(measured.items()):
+            print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.2e},")
 
 
 if __name__ == "__main__":

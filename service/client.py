@@ -42,6 +42,10 @@ class Client:
     def sweep(self, sweep_id: int) -> dict[str, Any]:
         return self._call("GET", f"/sweeps/{sweep_id}")
 
+    def work(self, sweep_ids: list[int]) -> dict[str, Any]:
+        """The sweeps' trials not done yet and the estimate of their work (``GET /work``)."""
+        return self._call("GET", "/work", params={"sweeps": ",".join(map(str, sweep_ids))})
+
     def _all(self, path: str, key: str, page: int) -> list[dict[str, Any]]:
         """Every item of a paginated list, following ``next`` page by page."""
         items: list[dict[str, Any]] = []

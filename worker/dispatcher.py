@@ -4,7 +4,7 @@ and records each result as it finishes.
 A trial's path: ``claim_pending_trials`` -> a batch of ``run_trials_task.remote`` ->
 ``ray.wait`` -> ``record_result`` (or ``record_failure`` with the error message), the
 results of every task that finished together in one transaction.  Trials are packed into
-tasks of about ``batch_seconds`` of estimated work (``worker.costs``, learnt from the
+tasks of about ``batch_seconds`` of estimated work (``core.costs``, learnt from the
 trials that finish), fewer when there is not enough work to keep every CPU busy; a long
 trial goes alone.  Leases of the trials claimed and in flight are renewed while they run; a
 dispatcher that dies stops renewing, and its trials go back to pending when their lease
@@ -28,10 +28,11 @@ from ray.exceptions import RayTaskError
 from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
+from core.costs import CostModel
 from service.store import queue
+from service.store.costs import model as measured_costs
 from service.store.engine import DATABASE_ERRORS, session_scope
 from service.store.models import SweepTrial
-from worker.costs import CostModel
 from worker.tasks import run_trials_task
 
 log = logging.getLogger("mlsweep.dispatcher")
@@ -133,6 +134,8 @@ class Dispatcher:
         kept (``_unrecorded``) until it answers again; nothing new is claimed meanwhile.
         """
         last_renew = last_requeue = time.monotonic()
+        if not self.costs.per_step:  # start from what this database's finished trials measured
+            self._with_database(self._learn_costs)
         while not self.stopped():
             capacity = self.capacity()
             self._submit(capacity)
@@ -175,6 +178,10 @@ class Dispatcher:
             log.warning("the database answers again after %.0f s", time.monotonic() - self._down_since)
             self._down_since = None
         return True
+
+    def _learn_costs(self) -> None:
+        with session_scope(self.sessions) as session:
+            self.costs = measured_costs(session)
 
     def _requeue(self) -> None:
         with session_scope(self.sessions) as session:

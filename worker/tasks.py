@@ -1,7 +1,7 @@
 """The Ray task that runs a batch of trials (the one place trials meet Ray).
 
 Small trials cost more to send, schedule and record than to run, so the dispatcher packs
-them into one task of about a fixed amount of work (``worker.costs``); a long trial goes
+them into one task of about a fixed amount of work (``core.costs``); a long trial goes
 alone.  An exception in a trial is that trial's outcome, not the batch's: the others run on.
 A worker process that dies takes the whole batch with it, and Ray runs the batch again;
 results are recorded once whatever runs twice (``service.store.queue.record_result``).

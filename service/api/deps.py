@@ -75,6 +75,7 @@ ConfigIds = Annotated[str | None, Query(
     "is big (curves) or grows with the square of its configurations (significance)")]
 SomeConfigIds = Annotated[str, Query(pattern=CONFIG_IDS, max_length=4000,
                                      description="configurations of the sweep (ids, comma-separated)")]
+SweepIds = Annotated[str, Query(pattern=CONFIG_IDS, max_length=4000, description="sweeps (ids, comma-separated)")]
 Level = Annotated[float, Query(gt=0, lt=1, description="confidence level of the bootstrap intervals, e.g. 0.95")]
 Estimator = Literal["mean", "iqm"]
 Method = Literal["percentile", "bca"]
@@ -83,8 +84,9 @@ READ = error_responses(422)
 READ_ONE = error_responses(404, 422)
 
 
-def config_ids(configs: str | None) -> tuple[int, ...] | None:
-    return tuple(sorted({int(c) for c in configs.split(",")})) if configs else None
+def id_set(ids: str | None) -> tuple[int, ...] | None:
+    """Comma-separated ids (a query parameter), sorted, each once."""
+    return tuple(sorted({int(i) for i in ids.split(",")})) if ids else None
 
 
 def aggregate(cache: AggregateCache, key: tuple[Any, ...], sweep_ids: tuple[int, ...],

@@ -26,6 +26,16 @@ class Created(BaseModel):
     id: int
     n_configs: int
     n_trials: int
+    to_run: int = Field(description="trials not already in the database (the others are not run again)")
+    estimated_seconds: float = Field(
+        description="the work of those trials on one CPU, at the cost per step the database's newest finished "
+                    "trials of each environment and algorithm measured (priors where none has finished)")
+
+
+class Work(BaseModel):
+    sweeps: list[int]
+    to_run: int = Field(description="the sweeps' trials not done yet, each once however many of the sweeps hold it")
+    estimated_seconds: float = Field(description="their work on one CPU (as `Created.estimated_seconds`)")
 
 
 class Progress(BaseModel):

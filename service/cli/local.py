@@ -16,7 +16,7 @@ from sqlalchemy import select
 
 from service.analysis.report import SweepData, fetch
 from service.settings import Settings
-from service.store import pages, queue, results
+from service.store import costs, pages, queue, results
 from service.store.engine import Store, is_sqlite
 from service.store.migrate import upgrade
 from service.store.models import Sweep
@@ -36,13 +36,19 @@ class LocalService:
         with self.store.write() as session:
             sweep = queue.enqueue_sweep(session=session, name=parsed.name, spec=parsed.model_dump(mode="json"),
                                         configs=configs, seeds=seeds)
+            created = costs.submitted(session, sweep.id, len(configs), len(configs) * len(seeds))
         if self.after_submit:
             self.after_submit()
-        return {"id": sweep.id, "n_configs": len(configs), "n_trials": len(configs) * len(seeds)}
+        return created
 
     def sweep(self, sweep_id: int) -> dict[str, Any]:
         with self.store.read() as session:
             return pages.sweep_view(session, pages.get_sweep(session, sweep_id))
+
+    def work(self, sweep_ids: list[int]) -> dict[str, Any]:
+        with self.store.read() as session:
+            e = costs.estimate(session, sweep_ids)
+        return {"sweeps": sweep_ids, "to_run": e.trials, "estimated_seconds": e.seconds}
 
     def results(self, sweep_id: int) -> list[dict[str, Any]]:
         with self.store.read() as session:

@@ -221,8 +221,11 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         submitted = {}
         for i in ids:
             spec = scaled(json.loads(specs[i].read_text()), args.seeds, args.steps_scale)
-            submitted[i] = client.submit(spec)["id"]
-            print(f"{i}: sweep {submitted[i]}", file=sys.stderr)
+            created = client.submit(spec)
+            submitted[i] = created["id"]
+            print(f"{i}: sweep {submitted[i]}, {_work(created)}", file=sys.stderr)
+        print(f"all: {_work(client.work(list(submitted.values())))} (a trial shared by sweeps runs once)",
+              file=sys.stderr)
         wait_for_sweeps(client, list(submitted.values()))
         data = {i: fetch(client, i, sid) for i, sid in submitted.items()}
     wall = time.monotonic() - start
@@ -333,6 +336,19 @@ def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int]) -> li
         time.sleep(1.0)
 
 
+def _work(estimate: dict[str, Any]) -> str:
+    """Trials to run and their estimated work, as a submit prints it."""
+    seconds = estimate["estimated_seconds"]
+    cpus = os.cpu_count() or 1
+    return (f"{estimate['to_run']:,} to run, about {_duration(seconds)} of work on one CPU "
+            f"({_duration(seconds / cpus)} on {cpus} like this machine's)")
+
+
+def _duration(seconds: float) -> str:
+    return (f"{seconds / 3600:.2f} h" if seconds >= 3600 else f"{seconds / 60:.1f} min" if seconds >= 60
+            else f"{seconds:.0f} s")
+
+
 def _bar(p: dict[str, int], width: int = 30) -> str:
     finished = p["done"] + p["failed"] + p["cancelled"]
     filled = int(width * finished / max(1, p["total"]))
@@ -344,7 +360,8 @@ def _bar(p: dict[str, int], width: int = 30) -> str:
 def cmd_submit(args: argparse.Namespace) -> int:
     client = Client(args.url)
     created = client.submit(load_spec(args.spec))
-    print(f"sweep {created['id']}: {created['n_configs']} configurations, {created['n_trials']} trials")
+    print(f"sweep {created['id']}: {created['n_configs']} configurations, {created['n_trials']} trials; "
+          f"{_work(created)}")
     if not args.wait:
         return 0
     with _interruptible(f"the sweep goes on; `mlsweep status {created['id']}` follows it"):

@@ -95,7 +95,9 @@ def test_other_bad_requests(client, method, path, status):
 
 def test_submit_shows_and_cancels(client):
     r = client.post("/sweeps", json=GOOD)
-    assert r.status_code == 201 and r.json() == {"id": 1, "n_configs": 2, "n_trials": 6}
+    created = r.json()
+    assert r.status_code == 201 and created.pop("estimated_seconds") > 0
+    assert created == {"id": 1, "n_configs": 2, "n_trials": 6, "to_run": 6}
     s = client.get("/sweeps/1").json()
     assert s["status"] == "pending" and s["progress"]["pending"] == 6 and s["spec"]["name"] == "ok"
     trials = client.get("/sweeps/1/trials").json()["trials"]

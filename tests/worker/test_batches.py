@@ -9,10 +9,10 @@ import threading
 import pytest
 
 import core
+from core.costs import PRIOR_PER_STEP, PRIOR_SETUP, CostModel
 from service.store.queue import ClaimedTrial
 from tests.support import serve_in_process, wait_done, wait_until
 from tests.worker.traced import attempts, traced_task
-from worker.costs import PRIOR_PER_STEP, PRIOR_SETUP, CostModel
 from worker.dispatcher import Dispatcher
 
 

@@ -16,7 +16,7 @@ from service.api.deps import (
     SomeConfigIds,
     SweepId,
     aggregate,
-    config_ids,
+    id_set,
     reading,
 )
 from service.api.schemas import Improvement, Profiles, Sensitivity
@@ -45,7 +45,7 @@ async def sweep_profile(request: Request, sweep_id: SweepId, cache: CacheDep, se
                         points: Annotated[int, Query(ge=2, le=1000, description="how many thresholds")]
                         = PROFILE_POINTS,
                         low: Bound = None, high: Bound = None) -> Profiles:
-    chosen = config_ids(configs) or ()
+    chosen = id_set(configs) or ()
     reps = settings.bootstrap_reps
     out = await reading(request, aggregate(
         cache, ("profile", sweep_id, chosen, ci, points, low, high, reps), (sweep_id,),

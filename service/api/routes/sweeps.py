@@ -25,9 +25,10 @@ from service.api.deps import (
     SettingsDep,
     StoreDep,
     SweepId,
+    SweepIds,
     WriteAuth,
     aggregate,
-    config_ids,
+    id_set,
     reading,
     writing,
 )
@@ -44,8 +45,9 @@ from service.api.schemas import (
     SweepOut,
     TrialList,
     TrialOut,
+    Work,
 )
-from service.store import estimates, pages, queue, results
+from service.store import costs, estimates, pages, queue, results
 from service.store.engine import Store
 from service.store.models import Trial
 from service.store.pages import get_sweep
@@ -64,11 +66,29 @@ def read_sweep(session: Session, sweep_id: int) -> SweepOut:
              responses=error_responses(413, 415, 422))
 async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep) -> Created:
     configs, seeds = await anyio.to_thread.run_sync(lambda: expand(spec, max_trials=settings.max_trials))
-    sweep = await writing(request, lambda s: queue.enqueue_sweep(
-        session=s, name=spec.name, spec=spec.model_dump(mode="json"), configs=configs, seeds=seeds))
+    def submit(s: Session) -> dict[str, Any]:
+        sweep = queue.enqueue_sweep(session=s, name=spec.name, spec=spec.model_dump(mode="json"), configs=configs,
+                                    seeds=seeds)
+        return costs.submitted(s, sweep.id, len(configs), len(configs) * len(seeds))
+
+    created = await writing(request, submit)
     if after_submit := getattr(request.app.state, "after_submit", None):  # a dispatcher in this process
         after_submit()
-    return Created(id=sweep.id, n_configs=len(configs), n_trials=len(configs) * len(seeds))
+    return Created(**created)
+
+
+@router.get("/work", response_model=Work, responses=READ_ONE)
+async def work_left(request: Request, sweeps: SweepIds) -> Work:
+    """The trials of some sweeps that are not done, and the estimate of their work."""
+    ids = id_set(sweeps) or ()
+
+    def left(session: Session) -> Work:
+        for sweep_id in ids:
+            get_sweep(session, sweep_id)  # a 404 names the first that does not exist
+        e = costs.estimate(session, ids)
+        return Work(sweeps=list(ids), to_run=e.trials, estimated_seconds=e.seconds)
+
+    return await reading(request, left)
 
 
 @router.get("/sweeps", response_model=SweepList, responses=READ)
@@ -171,7 +191,7 @@ async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDe
                                  "only the pairs among the k configurations with the highest mean, best first "
                                  "(a sweep of more than MLSWEEP_MAX_TABLE_CONFIGS needs this or configs)"))] = None,
                              ) -> Significance:
-    chosen = config_ids(configs)
+    chosen = id_set(configs)
     rows = await reading(request, aggregate(
         cache, ("significance", sweep_id, alpha, chosen, None if chosen else top), (sweep_id,),
         lambda s: results.significance(session=s, sweep_id=sweep_id, alpha=alpha, configs=chosen, top=top,
@@ -181,7 +201,7 @@ async def sweep_significance(request: Request, sweep_id: SweepId, cache: CacheDe
 
 @router.get("/sweeps/{sweep_id}/curves", response_model=Curves, responses=READ_ONE)
 async def sweep_curves(request: Request, sweep_id: SweepId, cache: CacheDep, configs: ConfigIds = None) -> Curves:
-    chosen = config_ids(configs)
+    chosen = id_set(configs)
     curves = await reading(request, aggregate(
         cache, ("curves", sweep_id, chosen), (sweep_id,),
         lambda s: results.curves(session=s, sweep_id=sweep_id, configs=chosen)))

@@ -1,0 +1,69 @@
+"""The estimate of a sweep's work: what a submit answers and `GET /work` serves is the trials not
+done at the cost per step that the database's finished trials measured (priors on an empty
+database), each trial counted once however many sweeps hold it."""
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+
+from core.costs import PRIOR_PER_STEP, PRIOR_SETUP
+from core.trial import TrialResult
+from service.api.app import create_app
+from service.settings import Settings
+from service.store import queue
+from service.store.engine import session_scope
+
+pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
+
+SPEC = {"name": "w", "env": "mountaincar", "algorithm": "catv", "steps": 1000, "seeds": 3, "curve_points": 2,
+        "grid": {"alpha_w": [0.01, 0.1]}}
+
+
+@pytest.fixture
+def client(db_url):
+    with TestClient(create_app(Settings(db=db_url))) as c:
+        c.sessions = c.app.state.store.writes
+        yield c
+
+
+def finish(client, seconds: float) -> int:
+    """Every pending trial done, each having taken ``seconds`` (nothing runs)."""
+    with session_scope(client.sessions) as s:
+        claimed = queue.claim_pending_trials(session=s, worker="w", limit=1000, lease_seconds=60)
+        queue.record_results(session=s, results=[
+            (c.trial_id, TrialResult(-1.0, 0, np.zeros(2), c.steps, seconds), None) for c in claimed])
+    return len(claimed)
+
+
+def test_on_an_empty_database_the_estimate_is_the_priors(client):
+    created = client.post("/sweeps", json=SPEC).json()
+    assert (created["n_trials"], created["to_run"]) == (6, 6)
+    assert created["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1000 * PRIOR_PER_STEP[
+        ("mountaincar", "catv")]))
+
+
+def test_finished_trials_set_the_rate_and_cost_nothing_again(client):
+    first = client.post("/sweeps", json=SPEC).json()
+    assert finish(client, seconds=0.5) == 6  # 0.5 ms a step
+    again = client.post("/sweeps", json=SPEC).json()
+    assert (again["to_run"], again["estimated_seconds"]) == (0, 0)
+    longer = client.post("/sweeps", json={**SPEC, "steps": 4000}).json()  # new configurations, same kind
+    assert longer["to_run"] == 6
+    assert longer["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 4000 * 0.5 / 1000))
+    assert client.get("/work", params={"sweeps": f"{first['id']},{longer['id']}"}).json()["to_run"] == 6
+
+
+def test_work_counts_a_trial_shared_by_sweeps_once(client):
+    a = client.post("/sweeps", json=SPEC).json()
+    b = client.post("/sweeps", json={**SPEC, "grid": {"alpha_w": [0.1, 0.5]}}).json()  # shares alpha_w 0.1
+    both = client.get("/work", params={"sweeps": f"{b['id']},{a['id']}"}).json()
+    assert both["sweeps"] == sorted([a["id"], b["id"]]) and both["to_run"] == 9
+    assert both["estimated_seconds"] == pytest.approx(a["estimated_seconds"] * 9 / 6)
+
+
+def test_work_of_an_unknown_sweep_or_bad_ids_is_a_clear_error(client):
+    a = client.post("/sweeps", json=SPEC).json()
+    missing = client.get("/work", params={"sweeps": f"{a['id']},999"})
+    assert missing.status_code == 404 and "999" in missing.json()["detail"]
+    bad = client.get("/work", params={"sweeps": "1,x"})
+    assert bad.status_code == 422 and bad.json()["errors"][0]["loc"] == ["query", "sweeps"]
