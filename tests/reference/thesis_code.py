@@ -16,6 +16,9 @@ import itertools
 import math
 from dataclasses import dataclass
 
+import numpy as np
+from scipy import special
+
 
 @dataclass(frozen=True)
 class Dimension:
@@ -83,3 +86,130 @@ CARTPOLE_MULTI = TileCoder((Dimension(True, True, 0.96, 10, 10), Dimension(True,
                             Dimension(True, True, 0.0836, 10, 10), Dimension(True, False, 0.275, 10, 10)))
 MOUNTAINCAR_SINGLE = TileCoder((Dimension(False, True, 0.18, 10, 10), Dimension(True, True, 0.014, 10, 10)))
 MOUNTAINCAR_MULTI = TileCoder((Dimension(False, True, 0.18, 10, 16), Dimension(True, True, 0.014, 10, 16)))
+
+
+# --- random streams: the code draws from std::mt19937 (libstdc++) -----------------------------
+
+class Mt19937:
+    """std::mt19937 seeded as ``std::mt19937(seed)`` (NumPy's MT19937 with the legacy seeding is
+    the same generator), with the two ways the code turns its 32-bit draws into numbers."""
+
+    MAX = 2**32 - 1
+
+    def __init__(self, seed: int) -> None:
+        self._bits = np.random.MT19937(0)
+        self._bits._legacy_seeding(seed)
+
+    def draw(self) -> int:
+        return int(self._bits.random_raw())
+
+    def fraction(self) -> float:
+        """``(double)rng() / rng.max()``: the closed interval [0, 1] (the code's resets and type choices)."""
+        return self.draw() / self.MAX
+
+    def uniform(self, a: float, b: float) -> float:
+        """``std::uniform_real_distribution<double>(a, b)(rng)``: libstdc++'s generate_canonical
+        takes two 32-bit draws, (r0 + r1 * 2^32) / 2^64, then a + (b - a) * that."""
+        r0, r1 = self.draw(), self.draw()
+        canonical = (r0 + r1 * 2.0**32) / 2.0**64
+        if canonical >= 1.0:
+            canonical = math.nextafter(1.0, 0.0)
+        return a + (b - a) * canonical
+
+
+# --- learners: the code's truncated trace, TD critic and Gaussian actor --------------------------
+
+def trace_length(decay: float) -> int:
+    """How many pushed vectors a trace keeps: ceil(ln 0.05 / ln decay), 1 for no decay."""
+    return math.ceil(math.log(0.05) / math.log(decay)) if decay > 0 else 1
+
+
+class LinearTrace:
+    """The code's ``linear_function_approx``: weights over the features (each state's value starts
+    at ``initial``) and a truncated accumulating trace of its last pushed (features, scale)."""
+
+    def __init__(self, n_features: int, fw: list[float], decay: float, initial: float = 0.0) -> None:
+        self.fw = fw
+        self.decay = decay
+        self.length = trace_length(decay)
+        self.w = np.full(n_features, initial / sum(fw))
+        self.history: list[tuple[list[int], float]] = []  # newest first
+
+    def value(self, x: list[int]) -> float:
+        return float(sum(self.w[i] * f for i, f in zip(x, self.fw, strict=True)))
+
+    def push(self, x: list[int], scale: float) -> None:
+        if len(self.history) >= self.length:
+            self.history.pop()
+        self.history.insert(0, (x, scale))
+
+    def step(self, delta: float) -> None:
+        """w += delta * z, z = sum_k decay^k scale_k phi(x_k) over the kept entries, newest first."""
+        for k, (x, scale) in enumerate(self.history):
+            for i, f in zip(x, self.fw, strict=True):
+                self.w[i] += delta * self.decay**k * scale * f
+
+
+def phi(x: float) -> float:
+    return math.exp(-0.5 * x * x) / math.sqrt(2 * math.pi)
+
+
+def big_phi(x: float) -> float:
+    return 0.5 * math.erfc(-x / math.sqrt(2))
+
+
+class GaussianActor:
+    """The code's ``policy_gradient_actor``: a Gaussian over [a_min, a_max] (truncated there, or
+    not), its mean linear in the features and clipped to 3 sigma beyond the range, its sigma a
+    squashed linear preference between sigma_min and sigma_max; steps of alpha * variance."""
+
+    def __init__(self, n_features: int, fw: list[float], a_min: float, a_max: float, sigma_min: float,
+                 sigma_max: float, mu0: float, sigma0: float, decay: float, alpha: float, truncated: bool) -> None:
+        self.a_min, self.a_max, self.sigma_min, self.sigma_max = a_min, a_max, sigma_min, sigma_max
+        self.alpha, self.truncated = alpha, truncated
+        self.mu = LinearTrace(n_features, fw, decay, mu0)
+        self.pref = LinearTrace(n_features, fw, decay, math.log((sigma0 - sigma_min) / (sigma_max - sigma0)))
+        self.x: list[int] = []  # the features and action it last acted at
+        self.a = 0.0
+
+    def distribution(self, x: list[int]) -> tuple[float, float, float, float]:
+        """(clipped mean, sigma, alpha, beta) at features x: alpha and beta the range's standard scores
+        (-inf, inf when not truncated)."""
+        sigma = self.sigma_min + (self.sigma_max - self.sigma_min) * (1 + math.tanh(self.pref.value(x) / 2)) / 2
+        mu = min(max(self.mu.value(x), self.a_min - 3 * sigma), self.a_max + 3 * sigma)
+        if not self.truncated:
+            return mu, sigma, -math.inf, math.inf
+        return mu, sigma, (self.a_min - mu) / sigma, (self.a_max - mu) / sigma
+
+    def act(self, rng: Mt19937, x: list[int]) -> float:
+        """Inverse-CDF sampling with one uniform draw; the sample is not clipped."""
+        mu, sigma, lo, hi = self.distribution(x)
+        u = rng.uniform(big_phi(lo), big_phi(hi))
+        self.x, self.a = x, mu + sigma * (-math.sqrt(2) * float(special.erfcinv(2 * u)))
+        return self.a
+
+    def gradients(self, x: list[int], a: float) -> tuple[float, float, float]:
+        """(d log pi / d mu, d log pi / d preference, the distribution's variance) at x and a."""
+        mu, sigma, lo, hi = self.distribution(x)
+        z = (a - mu) / sigma
+        g_mu = g_sigma = 0.0
+        if self.truncated:
+            mass = big_phi(hi) - big_phi(lo)
+            p_lo, p_hi = phi(lo) / mass, phi(hi) / mass
+            g_mu = p_hi - p_lo
+            g_sigma = hi * p_hi - lo * p_lo
+            if not math.isfinite(g_sigma):
+                g_sigma = 0.0
+        variance = sigma**2 * (1 - g_sigma - g_mu**2)
+        span = self.sigma_max - self.sigma_min
+        d_pref = (z * z - 1 + g_sigma) / sigma * (sigma - self.sigma_min) * (1 - (sigma - self.sigma_min) / span)
+        return (z + g_mu) / sigma, d_pref, variance
+
+    def learn(self, delta: float) -> None:
+        """A step at the features and action it last acted at, with the current weights."""
+        d_mu, d_pref, variance = self.gradients(self.x, self.a)
+        step = self.alpha * variance
+        self.mu.push(self.x, d_mu)
+        self.mu.step(step * delta)
+        self.pref.push(self.x, d_pref)
+        self.pref.step(step * delta)
