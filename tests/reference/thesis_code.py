@@ -213,3 +213,52 @@ class GaussianActor:
         self.mu.step(step * delta)
         self.pref.push(self.x, d_pref)
         self.pref.step(step * delta)
+
+
+# --- environments, as the code steps and resets them ---------------------------------------------
+
+class CodeCartPole:
+    """Cart pole of the code: a continuous force of clip(a, -1, 1) N, Euler steps of dt 0.02, failure
+    past 2.4 m or 0.2095 rad (strict), resets drawn as four fractions of mt19937 (closed interval)."""
+
+    def __init__(self) -> None:
+        self.state = [0.0, 0.0, 0.0, 0.0]
+
+    def reset(self, rng: Mt19937) -> None:
+        self.state = [rng.fraction() * 0.1 - 0.05 for _ in range(4)]  # x, x_dot, theta, theta_dot in order
+
+    def step(self, action: float, dt: float = 0.02) -> bool:
+        """One step with ``action`` (clipped to [-1, 1], a force of as many newtons); whether it failed."""
+        force = min(max(action, -1.0), 1.0)
+        x, x_dot, theta, theta_dot = self.state
+        sin, cos = math.sin(theta), math.cos(theta)
+        temp = (force + 0.05 * theta_dot * theta_dot * sin) / 1.1
+        theta_acc = (9.8 * sin - cos * temp) / (0.5 * (4.0 / 3.0 - 0.1 * cos * cos / 1.1))
+        x_acc = temp - 0.05 * theta_acc * cos / 1.1
+        self.state = [x + dt * x_dot, x_dot + dt * x_acc, theta + dt * theta_dot, theta_dot + dt * theta_acc]
+        x, _, theta, _ = self.state
+        return x < -2.4 or x > 2.4 or theta < -0.2095 or theta > 0.2095
+
+
+class CodeMountainCar:
+    """Mountain car of the code, its position shifted by +1.2 (range [0, 1.8], goal 1.65, no
+    condition on the velocity); every reset at 0.6 (-0.6 in Gymnasium's coordinates), since
+    ``rng() / rng.max()`` divides unsigned integers (one draw)."""
+
+    def __init__(self) -> None:
+        self.state = [0.0, 0.0]
+
+    def reset(self, rng: Mt19937) -> None:
+        self.state = [(rng.draw() // Mt19937.MAX) * 0.2 + 0.6, 0.0]
+
+    def step(self, action: float, dt: float = 1.0) -> bool:
+        """One step with ``action`` (clipped to [-1, 1]); whether it reached the goal."""
+        u = min(max(action, -1.0), 1.0)
+        p, v = self.state
+        v += dt * (u * 0.0015 - 0.0025 * math.cos(3 * (p - 1.2)))
+        v = min(max(v, -0.07), 0.07)
+        p = min(max(p + dt * v, 0.0), 1.8)
+        if p == 0 and v < 0:
+            v = 0.0
+        self.state = [p, v]
+        return p >= 1.65
