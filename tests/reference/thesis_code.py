@@ -136,7 +136,8 @@ class LinearTrace:
         self.history: list[tuple[list[int], float]] = []  # newest first
 
     def value(self, x: list[int]) -> float:
-        return float(sum(self.w[i] * f for i, f in zip(x, self.fw, strict=True)))
+        """The value at features x (none: a learner that has not acted yet sees 0)."""
+        return float(sum(self.w[i] * f for i, f in zip(x, self.fw, strict=False)))
 
     def push(self, x: list[int], scale: float) -> None:
         if len(self.history) >= self.length:
@@ -146,7 +147,7 @@ class LinearTrace:
     def step(self, delta: float) -> None:
         """w += delta * z, z = sum_k decay^k scale_k phi(x_k) over the kept entries, newest first."""
         for k, (x, scale) in enumerate(self.history):
-            for i, f in zip(x, self.fw, strict=True):
+            for i, f in zip(x, self.fw, strict=False):
                 self.w[i] += delta * self.decay**k * scale * f
 
 
@@ -262,3 +263,158 @@ class CodeMountainCar:
             v = 0.0
         self.state = [p, v]
         return p >= 1.65
+
+
+# --- the agents and the loop (docs: design §13) --------------------------------------------------
+
+class TdCritic(LinearTrace):
+    """The code's ``td_critic``: a linear value with the features it last saw."""
+
+    def __init__(self, coder_total: int, fw: list[float], decay: float, alpha: float) -> None:
+        super().__init__(coder_total, fw, decay)
+        self.alpha = alpha
+        self.x: list[int] = []
+
+    def evaluate(self, x_next: list[int], reward: float, terminal: bool) -> float:
+        """delta = r + (0 if terminal else V(x')) - V(x); push (x, 1); w += alpha delta z; x <- x'."""
+        delta = reward + (0.0 if terminal else self.value(x_next)) - self.value(self.x)
+        self.push(self.x, 1.0)
+        self.step(self.alpha * delta)
+        self.x = x_next
+        return delta
+
+
+def evaluate_multi(forward: TdCritic, backward: TdCritic, chosen: TdCritic, x_next: list[int], reward: float,
+                   terminal: bool) -> float:
+    """The code's ``evaluate_multi``: the chosen type's critic learns from the best type's value at
+    s'; the other neither pushes nor steps (its trace decays only with its own pushes); both see x'."""
+    best = max(forward.value(x_next), backward.value(x_next))
+    delta = reward + (0.0 if terminal else best) - chosen.value(chosen.x)
+    chosen.push(chosen.x, 1.0)
+    chosen.step(chosen.alpha * delta)
+    forward.x = backward.x = x_next
+    return delta
+
+
+@dataclass(frozen=True)
+class CodeProblem:
+    """What the code's framework knows of an environment."""
+    name: str  # "cartpole" or "mountaincar"
+    single: TileCoder
+    multi: TileCoder
+
+    def make(self) -> "CodeCartPole | CodeMountainCar":
+        return CodeCartPole() if self.name == "cartpole" else CodeMountainCar()
+
+    def reward(self, terminal: bool) -> float:
+        """Cart pole: -1 on a failure, else 0; mountain car: 0 on the goal, else -1."""
+        if self.name == "cartpole":
+            return -1.0 if terminal else 0.0
+        return 0.0 if terminal else -1.0
+
+
+PROBLEMS = {"cartpole": CodeProblem("cartpole", CARTPOLE_SINGLE, CARTPOLE_MULTI),
+            "mountaincar": CodeProblem("mountaincar", MOUNTAINCAR_SINGLE, MOUNTAINCAR_MULTI)}
+
+
+class CodeAc:
+    """``--agent-type 0`` (``gauss_agent``): a TD critic and a Gaussian actor on [-1, 1], sigma in
+    [1/64, 1/2], mu0 0, sigma0 1/8; the average reward from the same delta. On cart pole the
+    action sent is 10 a (then clipped to a force of +-1 N), and the critic decays with lambda_theta."""
+
+    def __init__(self, problem: CodeProblem, p: dict) -> None:
+        self.problem, self.coder = problem, problem.single
+        fw, total = self.coder.weights(), self.coder.total()
+        lambda_w = p["lambda_theta"] if problem.name == "cartpole" else p["lambda_w"]
+        self.critic = TdCritic(total, fw, lambda_w, p["alpha_w"])
+        self.actor = GaussianActor(total, fw, -1.0, 1.0, 1 / 64, 1 / 2, 0.0, 1 / 8, p["lambda_theta"],
+                                   p["alpha_theta"], p["truncated"])
+        self.alpha_r, self.r_bar = p["alpha_r"], 0.0
+
+    def _sent(self, a: float) -> float:
+        return 10 * a if self.problem.name == "cartpole" else a
+
+    def initialize(self, rng: Mt19937, state: list[float]) -> float:
+        x = self.coder.active(tuple(state))
+        self.critic.x = x
+        return self._sent(self.actor.act(rng, x))
+
+    def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
+        x = self.coder.active(tuple(state))
+        delta = self.critic.evaluate(x, reward - self.r_bar, terminal)
+        self.actor.learn(delta)
+        self.r_bar += self.alpha_r * delta
+        return self._sent(self.actor.act(rng, x))
+
+
+class CodeCatv:
+    """``--agent-type 2`` (``multi_gauss_agent``, Algorithm 2 as the code runs it): two critics (also
+    the types' values) and two Gaussian actors; both actors learn from every delta, each at the
+    features and action it last acted at; the type is "backward" unless the exploration stream
+    (mt19937 seeded 0, the same for every seed) picks one at random: the greedy test compares NaNs.
+    Cart pole: both actors on [-1, 1] (mu0 +-0.5), no average reward, lambda_w = lambda_theta.
+    Mountain car: forward on [0, 1], backward on [-1, 0] (an untruncated sample is not confined to
+    its half); the average reward from delta."""
+
+    def __init__(self, problem: CodeProblem, p: dict) -> None:
+        self.problem, self.coder = problem, problem.multi
+        fw, total = self.coder.weights(), self.coder.total()
+        cartpole = problem.name == "cartpole"
+        lambda_w = p["lambda_theta"] if cartpole else p["lambda_w"]
+        self.critics = [TdCritic(total, fw, lambda_w, p["alpha_w"]) for _ in range(2)]  # forward, backward
+        ranges = [(-1.0, 1.0), (-1.0, 1.0)] if cartpole else [(0.0, 1.0), (-1.0, 0.0)]
+        self.actors = [GaussianActor(total, fw, lo, hi, 1 / 64, 1 / 4, mu0, 1 / 8, p["lambda_theta"],
+                                     p["alpha_theta"], p["truncated"])
+                       for (lo, hi), mu0 in zip(ranges, (0.5, -0.5), strict=True)]
+        self.epsilon, self.alpha_r, self.r_bar = p["epsilon"], p["alpha_r"], 0.0
+        self.average_reward = not cartpole
+        self.types = Mt19937(0)
+        self.chosen = 1
+
+    def _choose(self) -> int:
+        """0 forward, 1 backward."""
+        if self.epsilon > 0 and self.types.fraction() < self.epsilon:
+            return 0 if self.types.fraction() < 0.5 else 1
+        return 1  # the greedy test is never true
+
+    def initialize(self, rng: Mt19937, state: list[float]) -> float:
+        x = self.coder.active(tuple(state))
+        for c in self.critics:
+            c.x = x
+        self.chosen = self._choose()
+        return self.actors[self.chosen].act(rng, x)
+
+    def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
+        x = self.coder.active(tuple(state))
+        r = reward - self.r_bar if self.average_reward else reward
+        delta = evaluate_multi(self.critics[0], self.critics[1], self.critics[self.chosen], x, r, terminal)
+        for actor in self.actors:
+            actor.learn(delta)
+        if self.average_reward:
+            self.r_bar += self.alpha_r * delta
+        self.chosen = self._choose()
+        return self.actors[self.chosen].act(rng, x)
+
+
+def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[float, int]:
+    """A continuing run as the code's framework runs it: the simulator is built (one reset) and
+    reset again; at a failure or goal it is reset *before* the agent's update, which sees the new
+    state with terminal set. Returns (total return, failures or goals). ``agent_rng`` samples the
+    actions, ``init_rng`` the resets, both mt19937 seeded with the seed."""
+    problem = PROBLEMS[env]
+    agent_rng, init_rng = Mt19937(seed), Mt19937(seed)
+    sim = problem.make()
+    sim.reset(init_rng)
+    sim.reset(init_rng)
+    learner = {"thesis_ac": CodeAc, "thesis_catv": CodeCatv}[agent](problem, p)
+    action = learner.initialize(agent_rng, sim.state)
+    total, events = 0.0, 0
+    for _ in range(steps):
+        terminal = sim.step(action)
+        reward = problem.reward(terminal)
+        total += reward
+        if terminal:
+            sim.reset(init_rng)
+            events += 1
+        action = learner.update(agent_rng, sim.state, reward, terminal)
+    return total, events

@@ -1,0 +1,63 @@
+"""The thesis code's agents in the plain reference (tests/reference/thesis_code.py) behave as the
+code does in what sets them apart from the correct ones: the exploration stream that every seed
+shares, the greedy type that is always "backward", the unchosen actor relearning its stale sample,
+the single-level cart-pole agent's tenfold action. (The numba kernel, when it comes, is held to
+this reference result for result.)"""
+
+import numpy as np
+import pytest
+
+from tests.reference.thesis_code import PROBLEMS, CodeAc, CodeCatv, Mt19937, code_trial
+
+MC = dict(alpha_w=0.001, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.0, alpha_r=0.0005, epsilon=0.1,
+          truncated=False)
+CP = dict(alpha_w=0.001, alpha_theta=0.001, lambda_w=0.9375, lambda_theta=0.75, alpha_r=0.05, epsilon=0.1,
+          truncated=False)
+
+
+def types_chosen(seed: int, steps: int = 300) -> list[int]:
+    problem = PROBLEMS["mountaincar"]
+    agent, rng, sim = CodeCatv(problem, MC), Mt19937(seed), problem.make()
+    sim.reset(Mt19937(seed))
+    action = agent.initialize(rng, sim.state)
+    chosen = [agent.chosen]
+    for _ in range(steps):
+        goal = sim.step(action)
+        action = agent.update(rng, sim.state, problem.reward(goal), goal)
+        chosen.append(agent.chosen)
+    return chosen
+
+
+def test_catv_explores_the_same_way_for_every_seed_and_else_goes_backward():
+    a, b = types_chosen(0), types_chosen(1)
+    assert a == b  # the type stream is seeded 0 whatever the trial's seed
+    forward = a.count(0) / len(a)
+    assert 0.0 < forward < 0.15  # forward only when exploring (epsilon / 2 = 0.05 of the steps)
+
+
+def test_the_unchosen_actor_relearns_its_stale_sample():
+    problem = PROBLEMS["mountaincar"]
+    agent, rng, sim = CodeCatv(problem, {**MC, "epsilon": 0.0}), Mt19937(0), problem.make()  # always backward
+    sim.reset(Mt19937(0))
+    agent.actors[0].x, agent.actors[0].a = problem.multi.active(tuple(sim.state)), 0.3  # forward acted once
+    before = agent.actors[0].mu.w.copy()
+    action = agent.initialize(rng, sim.state)
+    for _ in range(5):
+        goal = sim.step(action)
+        action = agent.update(rng, sim.state, problem.reward(goal), goal)
+    assert agent.chosen == 1 and not np.array_equal(agent.actors[0].mu.w, before)
+
+
+def test_the_single_level_cart_pole_agent_sends_ten_times_its_action():
+    problem = PROBLEMS["cartpole"]
+    agent, sim = CodeAc(problem, CP), problem.make()
+    sim.reset(Mt19937(0))
+    sent = agent.initialize(Mt19937(5), sim.state)
+    assert sent == pytest.approx(10 * agent.actor.a)
+
+
+def test_a_code_trial_is_reproducible_and_counts_its_events():
+    first = code_trial("cartpole", "thesis_ac", CP, 300, 3)
+    assert first == code_trial("cartpole", "thesis_ac", CP, 300, 3)
+    total, failures = first
+    assert total == -failures and failures > 0
