@@ -7,7 +7,7 @@ this reference result for result.)"""
 import numpy as np
 import pytest
 
-from tests.reference.thesis_code import PROBLEMS, CodeAc, CodeCatv, Mt19937, code_trial
+from tests.reference.thesis_code import PROBLEMS, CodeAc, CodeCatv, CodeDoubleAc, Mt19937, code_trial
 
 MC = dict(alpha_w=0.001, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.0, alpha_r=0.0005, epsilon=0.1,
           truncated=False)
@@ -61,3 +61,29 @@ def test_a_code_trial_is_reproducible_and_counts_its_events():
     assert first == code_trial("cartpole", "thesis_ac", CP, 300, 3)
     total, failures = first
     assert total == -failures and failures > 0
+
+
+DAC = dict(alpha_w=0.01, alpha_theta=0.001, alpha_w_hat=0.001, alpha_theta_hat=0.01, lambda_w=0.9375,
+           lambda_theta=0.75, alpha_r=0.05, truncated=False)
+
+
+def test_the_double_actor_critics_type_level_learns_at_the_next_state():
+    problem = PROBLEMS["cartpole"]
+    agent, rng, sim = CodeDoubleAc(problem, DAC), Mt19937(0), problem.make()
+    sim.reset(Mt19937(1))
+    agent.initialize(rng, sim.state)
+    x0, chosen = agent.x, agent.chosen
+    far = [0.5, 1.0, 0.1, 1.0]  # a next state that shares few tiles with the first
+    x1 = problem.multi.active(tuple(far))
+    agent.update(rng, far, -1.0, False)  # a made-up reward, to see where it goes
+    sign = (1.0 if chosen == 1 else 0.0) - 0.5  # p_backward is 1/2 before any learning
+    only_x1 = [i for i in x1 if i not in x0]
+    assert only_x1 and all(agent.theta_hat[i] == pytest.approx(0.01 * -1.0 * sign) for i in only_x1)
+    assert all(agent.w_hat[i] == pytest.approx(0.001 * -1.0 * 1.0) for i in x0 if i not in x1)
+    assert agent.r_bar == pytest.approx(0.05 * -1.0)  # the average reward moves with the type level's error
+
+
+@pytest.mark.parametrize("env", ["cartpole", "mountaincar"])
+def test_the_double_actor_critic_runs_on_both_problems(env):
+    p = {**DAC, "lambda_theta": 0.0} if env == "mountaincar" else DAC
+    assert code_trial(env, "thesis_double_ac", p, 200, 2) == code_trial(env, "thesis_double_ac", p, 200, 2)

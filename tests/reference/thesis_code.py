@@ -396,6 +396,77 @@ class CodeCatv:
         return self.actors[self.chosen].act(rng, x)
 
 
+class CodeDoubleAc:
+    """The double actor-critic as the code runs it (``multi_gauss_4_agent``, Algorithm 1): a type
+    level on *binary* features (dense critic w_hat over the N features, softmax actor theta_hat over
+    2N: backward at x, forward at x + N, dense accumulating traces decayed by lambda_theta) and the
+    CATV's two critics and two actors below it (both actors on [-1, 1] on either problem: the file is
+    a copy of cart pole's). Its probabilities and eligibility are taken at s'; the average reward
+    moves with the type level's error; the low level learns from the raw reward with the best type's
+    value at s'; the type is backward iff an mt19937 seeded 0 draws below p_backward(s').
+    Parameters name what they drive: alpha_w_hat / alpha_theta_hat the type critic / actor (the
+    code's --alpha-u / --alpha-v), alpha_w / alpha_theta the Gaussian critics / actors (--alpha-vv /
+    --alpha-uu). On cart pole it runs on the CATV's tile coder (the code's crashes, design §13)."""
+
+    def __init__(self, problem: CodeProblem, p: dict) -> None:
+        self.problem, self.coder = problem, problem.multi
+        fw, total = self.coder.weights(), self.coder.total()
+        self.n = total
+        self.w_hat, self.theta_hat = np.zeros(total), np.zeros(2 * total)
+        self.z_w, self.z_theta = np.zeros(total), np.zeros(2 * total)
+        self.critics = [TdCritic(total, fw, p["lambda_w"], p["alpha_w"]) for _ in range(2)]  # forward, backward
+        self.actors = [GaussianActor(total, fw, -1.0, 1.0, 1 / 64, 1 / 4, mu0, 1 / 8, p["lambda_theta"],
+                                     p["alpha_theta"], p["truncated"]) for mu0 in (0.5, -0.5)]
+        self.lam, self.alpha_w_hat, self.alpha_theta_hat = p["lambda_theta"], p["alpha_w_hat"], p["alpha_theta_hat"]
+        self.alpha_r, self.r_bar = p["alpha_r"], 0.0
+        self.types = Mt19937(0)
+        self.x: list[int] = []
+        self.chosen = 1
+
+    def _p_backward(self, x: list[int]) -> float:
+        b = sum(self.theta_hat[i] for i in x)
+        f = sum(self.theta_hat[i + self.n] for i in x)
+        top = max(b, f)
+        eb, ef = math.exp(b - top), math.exp(f - top)
+        return eb / (eb + ef)
+
+    def _choose(self, x: list[int]) -> int:
+        return 1 if self.types.fraction() < self._p_backward(x) else 0
+
+    def initialize(self, rng: Mt19937, state: list[float]) -> float:
+        x = self.coder.active(tuple(state))
+        self.x = x
+        for c in self.critics:
+            c.x = x
+        self.chosen = self._choose(x)
+        return self.actors[self.chosen].act(rng, x)
+
+    def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
+        x = self.coder.active(tuple(state))
+        p_b = self._p_backward(x)
+        delta_hat = reward - self.r_bar
+        self.z_theta *= self.lam
+        self.z_w *= self.lam
+        for i in self.x:
+            delta_hat -= self.w_hat[i]
+            self.z_w[i] += 1.0
+        if not terminal:
+            delta_hat += sum(self.w_hat[i] for i in x)
+        self.r_bar += self.alpha_r * delta_hat
+        backward = 1.0 if self.chosen == 1 else 0.0
+        for i in x:
+            self.z_theta[i] += backward - p_b
+            self.z_theta[i + self.n] += (1.0 - backward) - (1.0 - p_b)
+        self.w_hat += self.alpha_w_hat * delta_hat * self.z_w
+        self.theta_hat += self.alpha_theta_hat * delta_hat * self.z_theta
+        delta = evaluate_multi(self.critics[0], self.critics[1], self.critics[self.chosen], x, reward, terminal)
+        for actor in self.actors:
+            actor.learn(delta)
+        self.x = x
+        self.chosen = self._choose(x)
+        return self.actors[self.chosen].act(rng, x)
+
+
 def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[float, int]:
     """A continuing run as the code's framework runs it: the simulator is built (one reset) and
     reset again; at a failure or goal it is reset *before* the agent's update, which sees the new
@@ -406,7 +477,7 @@ def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[fl
     sim = problem.make()
     sim.reset(init_rng)
     sim.reset(init_rng)
-    learner = {"thesis_ac": CodeAc, "thesis_catv": CodeCatv}[agent](problem, p)
+    learner = {"thesis_ac": CodeAc, "thesis_catv": CodeCatv, "thesis_double_ac": CodeDoubleAc}[agent](problem, p)
     action = learner.initialize(agent_rng, sim.state)
     total, events = 0.0, 0
     for _ in range(steps):
