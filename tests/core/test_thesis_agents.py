@@ -7,7 +7,7 @@ this reference result for result.)"""
 import numpy as np
 import pytest
 
-from tests.reference.thesis_code import PROBLEMS, CodeAc, CodeCatv, CodeDoubleAc, Mt19937, code_trial
+from tests.reference.thesis_code import CATV_SWITCHES, PROBLEMS, CodeAc, CodeCatv, CodeDoubleAc, Mt19937, code_trial
 
 MC = dict(alpha_w=0.001, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.0, alpha_r=0.0005, epsilon=0.1,
           truncated=False)
@@ -87,3 +87,88 @@ def test_the_double_actor_critics_type_level_learns_at_the_next_state():
 def test_the_double_actor_critic_runs_on_both_problems(env):
     p = {**DAC, "lambda_theta": 0.0} if env == "mountaincar" else DAC
     assert code_trial(env, "thesis_double_ac", p, 200, 2) == code_trial(env, "thesis_double_ac", p, 200, 2)
+
+
+def run(agent, problem, steps: int, seed: int = 0):
+    rng, sim = Mt19937(seed), problem.make()
+    sim.reset(Mt19937(seed))
+    action = agent.initialize(rng, sim.state)
+    actions = [action]
+    for _ in range(steps):
+        terminal = sim.step(action)
+        action = agent.update(rng, sim.state, problem.reward(terminal), terminal)
+        actions.append(action)
+    return actions
+
+
+def test_every_catv_switch_is_documented_and_on_by_default():
+    agent = CodeCatv(PROBLEMS["mountaincar"], MC)
+    assert set(agent.on) == set(CATV_SWITCHES) and all(agent.on.values())
+
+
+def test_without_the_nan_bug_the_greedy_type_is_the_better_critics():
+    problem = PROBLEMS["mountaincar"]
+    agent = CodeCatv(problem, {**MC, "epsilon": 0.0, "greedy_nan": False})
+    x = problem.multi.active((0.6, 0.0))
+    agent.critics[0].w[x] = 1.0  # forward's value above backward's
+    assert agent._choose(x) == 0
+    agent.critics[1].w[x] = 1.0  # a tie goes backward, as the code's strict ">"
+    assert agent._choose(x) == 1
+
+
+def test_without_the_shared_stream_each_seed_explores_its_own_way():
+    problem = PROBLEMS["mountaincar"]
+    p = {**MC, "shared_exploration": False}
+    first, second = (CodeCatv(problem, p, seed) for seed in (0, 1))
+    assert [first._choose([]) for _ in range(200)] != [second._choose([]) for _ in range(200)]
+
+
+def test_without_stale_learners_every_trace_decays_and_only_the_chosen_adds():
+    problem = PROBLEMS["mountaincar"]
+    agent = CodeCatv(problem, {**MC, "lambda_theta": 0.75, "epsilon": 0.0, "stale_unchosen": False})
+    run(agent, problem, 20)
+    unchosen = agent.critics[0]  # always backward: forward is never chosen
+    assert len(unchosen.history) == min(20, unchosen.length)  # one entry a step: it decays with time
+    assert all(scale == 0.0 for _, scale in unchosen.history)
+    assert all(scale == 0.0 for _, scale in agent.actors[0].mu.history)  # no stale gradient pushed
+    assert any(scale != 0.0 for _, scale in agent.actors[1].mu.history)
+
+
+def test_without_unconfined_types_a_sample_stays_in_its_half():
+    problem = PROBLEMS["mountaincar"]
+    x = problem.multi.active((0.6, 0.0))
+    samples = {}
+    for confined in (False, True):
+        agent = CodeCatv(problem, {**MC, "unconfined_types": not confined})
+        backward = agent.actors[1]
+        backward.mu.w[:] = 0.2 / sum(problem.multi.weights())  # its mean at +0.2: inside 0 + 3 sigma
+        agent.chosen, rng = 1, Mt19937(9)
+        samples[confined] = [agent._act(rng, x) for _ in range(200)]
+    assert sum(a > 0 for a in samples[False]) > 150  # the code's "backward" pushes forward
+    assert max(samples[True]) == 0.0 and all(min(a, 0.0) == b for a, b in zip(samples[False], samples[True],
+                                                                                strict=True))
+
+
+def test_the_cart_pole_switches_give_the_text_s_agent():
+    problem = PROBLEMS["cartpole"]
+    off = {name: False for name in ("no_average_reward", "shared_decay", "shared_range", "absolute_sigma",
+                                    "off_center_mean")}
+    code, text = CodeCatv(problem, CP), CodeCatv(problem, {**CP, **off})
+    assert code.critics[0].decay == CP["lambda_theta"] and text.critics[0].decay == CP["lambda_w"]
+    assert text.ranges == [(0.0, 1.0), (-1.0, 0.0)] and code.ranges == [(-1.0, 1.0), (-1.0, 1.0)]
+    x = problem.multi.active((0.0, 0.0, 0.0, 0.0))
+    mu, sigma, _, _ = text.actors[1].distribution(x)
+    assert (mu, sigma) == pytest.approx((-0.5, 1 / 8))  # mid-interval, W / 8 of a half
+    assert code.actors[1].distribution(x)[:2] == pytest.approx((-0.5, 1 / 8))  # +-0.5 and 1/8 on [-1, 1]
+    run(text, problem, 50)
+    run(code, problem, 50)
+    assert text.r_bar != 0.0 and code.r_bar == 0.0
+
+
+def test_without_the_fixed_start_mountain_car_starts_anywhere_in_its_range():
+    car, rng = PROBLEMS["mountaincar"].make({"fixed_start": False}), Mt19937(5)
+    starts = []
+    for _ in range(500):
+        car.reset(rng)
+        starts.append(car.state[0])
+    assert 0.6 <= min(starts) < 0.62 and 0.78 < max(starts) <= 0.8

@@ -246,11 +246,13 @@ class CodeMountainCar:
     condition on the velocity); every reset at 0.6 (-0.6 in Gymnasium's coordinates), since
     ``rng() / rng.max()`` divides unsigned integers (one draw)."""
 
-    def __init__(self) -> None:
+    def __init__(self, fixed_start: bool = True) -> None:
         self.state = [0.0, 0.0]
+        self.fixed_start = fixed_start  # off: the division the code meant, uniform on [0.6, 0.8]
 
     def reset(self, rng: Mt19937) -> None:
-        self.state = [(rng.draw() // Mt19937.MAX) * 0.2 + 0.6, 0.0]
+        fraction = rng.draw() // Mt19937.MAX if self.fixed_start else rng.fraction()
+        self.state = [fraction * 0.2 + 0.6, 0.0]
 
     def step(self, action: float, dt: float = 1.0) -> bool:
         """One step with ``action`` (clipped to [-1, 1]); whether it reached the goal."""
@@ -303,8 +305,8 @@ class CodeProblem:
     single: TileCoder
     multi: TileCoder
 
-    def make(self) -> "CodeCartPole | CodeMountainCar":
-        return CodeCartPole() if self.name == "cartpole" else CodeMountainCar()
+    def make(self, p: dict | None = None) -> "CodeCartPole | CodeMountainCar":
+        return CodeCartPole() if self.name == "cartpole" else CodeMountainCar((p or {}).get("fixed_start", True))
 
     def reward(self, terminal: bool) -> float:
         """Cart pole: -1 on a failure, else 0; mountain car: 0 on the goal, else -1."""
@@ -347,6 +349,21 @@ class CodeAc:
         return self._sent(self.actor.act(rng, x))
 
 
+# the departures of the code's CATV from Algorithm 2 and the text, each a switch (True: as the code)
+CATV_SWITCHES = {
+    "greedy_nan": "the greedy type is always backward (the code compares NaNs)",
+    "shared_exploration": "the exploration stream is seeded 0 for every trial (else from the trial's seed)",
+    "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample "
+                      "(else every trace decays, only the chosen adds, every learner steps)",
+    "unconfined_types": "mountain car: an untruncated sample is not clipped to its type's half",
+    "no_average_reward": "cart pole: the TD error has no average reward",
+    "shared_decay": "cart pole: the critics decay with lambda_theta",
+    "shared_range": "cart pole: both types act on [-1, 1] (else forward [0, 1], backward [-1, 0])",
+    "absolute_sigma": "sigma in [1/64, 1/4] from 1/8, whatever the type's width (else W/64, W/4, W/8)",
+    "off_center_mean": "cart pole: the means start at +-0.5 (else mid-interval)",
+}
+
+
 class CodeCatv:
     """``--agent-type 2`` (``multi_gauss_agent``, Algorithm 2 as the code runs it): two critics (also
     the types' values) and two Gaussian actors; both actors learn from every delta, each at the
@@ -354,46 +371,88 @@ class CodeCatv:
     (mt19937 seeded 0, the same for every seed) picks one at random: the greedy test compares NaNs.
     Cart pole: both actors on [-1, 1] (mu0 +-0.5), no average reward, lambda_w = lambda_theta.
     Mountain car: forward on [0, 1], backward on [-1, 0] (an untruncated sample is not confined to
-    its half); the average reward from delta."""
+    its half); the average reward from delta. Each departure is a switch of ``CATV_SWITCHES``
+    (``p[name]``, default True); the chosen type's index: 0 forward, 1 backward."""
 
-    def __init__(self, problem: CodeProblem, p: dict) -> None:
+    def __init__(self, problem: CodeProblem, p: dict, seed: int = 0) -> None:
+        self.on = {name: p.get(name, True) for name in CATV_SWITCHES}
         self.problem, self.coder = problem, problem.multi
         fw, total = self.coder.weights(), self.coder.total()
         cartpole = problem.name == "cartpole"
-        lambda_w = p["lambda_theta"] if cartpole else p["lambda_w"]
+        lambda_w = p["lambda_theta"] if cartpole and self.on["shared_decay"] else p["lambda_w"]
         self.critics = [TdCritic(total, fw, lambda_w, p["alpha_w"]) for _ in range(2)]  # forward, backward
-        ranges = [(-1.0, 1.0), (-1.0, 1.0)] if cartpole else [(0.0, 1.0), (-1.0, 0.0)]
-        self.actors = [GaussianActor(total, fw, lo, hi, 1 / 64, 1 / 4, mu0, 1 / 8, p["lambda_theta"],
-                                     p["alpha_theta"], p["truncated"])
-                       for (lo, hi), mu0 in zip(ranges, (0.5, -0.5), strict=True)]
+        halves = [(0.0, 1.0), (-1.0, 0.0)]
+        self.ranges = [(-1.0, 1.0), (-1.0, 1.0)] if cartpole and self.on["shared_range"] else halves
+        self.actors = []
+        for (lo, hi), off_center in zip(self.ranges, (0.5, -0.5), strict=True):
+            width = hi - lo
+            s_min, s_max, s0 = (1 / 64, 1 / 4, 1 / 8) if self.on["absolute_sigma"] else (width / 64, width / 4,
+                                                                                           width / 8)
+            mu0 = off_center if cartpole and self.on["off_center_mean"] else (lo + hi) / 2
+            self.actors.append(GaussianActor(total, fw, lo, hi, s_min, s_max, mu0, s0, p["lambda_theta"],
+                                             p["alpha_theta"], p["truncated"]))
         self.epsilon, self.alpha_r, self.r_bar = p["epsilon"], p["alpha_r"], 0.0
-        self.average_reward = not cartpole
-        self.types = Mt19937(0)
+        self.average_reward = not (cartpole and self.on["no_average_reward"])
+        self.confine = not p["truncated"] and not self.on["unconfined_types"]
+        self.types = Mt19937(0 if self.on["shared_exploration"] else seed + 1_000_003)
         self.chosen = 1
 
-    def _choose(self) -> int:
-        """0 forward, 1 backward."""
+    def _choose(self, x: list[int]) -> int:
+        """Epsilon-greedy over the critics' values at x (the code: greedy means backward)."""
         if self.epsilon > 0 and self.types.fraction() < self.epsilon:
             return 0 if self.types.fraction() < 0.5 else 1
-        return 1  # the greedy test is never true
+        if self.on["greedy_nan"]:
+            return 1
+        return 0 if self.critics[0].value(x) > self.critics[1].value(x) else 1  # ties backward, as the code's ">"
+
+    def _act(self, rng: Mt19937, x: list[int]) -> float:
+        a = self.actors[self.chosen].act(rng, x)
+        if self.confine:
+            lo, hi = self.ranges[self.chosen]
+            a = min(max(a, lo), hi)
+        return a
 
     def initialize(self, rng: Mt19937, state: list[float]) -> float:
         x = self.coder.active(tuple(state))
         for c in self.critics:
             c.x = x
-        self.chosen = self._choose()
-        return self.actors[self.chosen].act(rng, x)
+        self.chosen = self._choose(x)
+        return self._act(rng, x)
 
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
         r = reward - self.r_bar if self.average_reward else reward
-        delta = evaluate_multi(self.critics[0], self.critics[1], self.critics[self.chosen], x, r, terminal)
-        for actor in self.actors:
-            actor.learn(delta)
+        forward, backward = self.critics
+        if self.on["stale_unchosen"]:
+            delta = evaluate_multi(forward, backward, self.critics[self.chosen], x, r, terminal)
+            for actor in self.actors:
+                actor.learn(delta)
+        else:
+            delta = self._learn_all(x, r, terminal)
         if self.average_reward:
             self.r_bar += self.alpha_r * delta
-        self.chosen = self._choose()
-        return self.actors[self.chosen].act(rng, x)
+        self.chosen = self._choose(x)
+        return self._act(rng, x)
+
+    def _learn_all(self, x: list[int], r: float, terminal: bool) -> float:
+        """Algorithm 2's step: every trace decays, only the chosen type's adds its term, every
+        learner steps (the unchosen actor at the chosen one's state, with its own variance there)."""
+        chosen_critic, chosen_actor = self.critics[self.chosen], self.actors[self.chosen]
+        best = max(c.value(x) for c in self.critics)
+        delta = r + (0.0 if terminal else best) - chosen_critic.value(chosen_critic.x)
+        for k, critic in enumerate(self.critics):
+            critic.push(critic.x, 1.0 if k == self.chosen else 0.0)
+            critic.step(critic.alpha * delta)
+            critic.x = x
+        at, a = chosen_actor.x, chosen_actor.a
+        for k, actor in enumerate(self.actors):
+            d_mu, d_pref, variance = actor.gradients(at, a)
+            scale = 1.0 if k == self.chosen else 0.0
+            actor.mu.push(at, d_mu * scale)
+            actor.mu.step(actor.alpha * variance * delta)
+            actor.pref.push(at, d_pref * scale)
+            actor.pref.step(actor.alpha * variance * delta)
+        return delta
 
 
 class CodeDoubleAc:
@@ -474,10 +533,11 @@ def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[fl
     actions, ``init_rng`` the resets, both mt19937 seeded with the seed."""
     problem = PROBLEMS[env]
     agent_rng, init_rng = Mt19937(seed), Mt19937(seed)
-    sim = problem.make()
+    sim = problem.make(p)
     sim.reset(init_rng)
     sim.reset(init_rng)
-    learner = {"thesis_ac": CodeAc, "thesis_catv": CodeCatv, "thesis_double_ac": CodeDoubleAc}[agent](problem, p)
+    learner = CodeCatv(problem, p, seed) if agent == "thesis_catv" else \
+        {"thesis_ac": CodeAc, "thesis_double_ac": CodeDoubleAc}[agent](problem, p)
     action = learner.initialize(agent_rng, sim.state)
     total, events = 0.0, 0
     for _ in range(steps):
