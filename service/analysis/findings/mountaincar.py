@@ -137,7 +137,7 @@ def _curve(m: Measured, config: dict[str, Any]) -> list[float]:
 
 def _curves(clip: Measured, single: Measured) -> list[str]:
     steps = clip.data.spec["steps"]
-    learning = [c for c in clip.configs(alpha_w=(0.0001, 0.001))]
+    learning = clip.configs(alpha_w=(0.0001, 0.001))
     firsts = [f for c in learning if (f := first_goal(_curve(clip, c), steps)) is not None]
     cb, sb = clip.best(), single.best()
     return ["Learning curves (fig. 4.18): multilevel starts learning much later; a dip near 400,000 steps in "
