@@ -4,13 +4,14 @@ number there cannot drift from its data: each block between ``<!-- findings: NAM
 
 ``intervals`` re-reads the thesis' comparisons with interval estimates; ``cartpole`` and
 ``mountaincar`` write the tables that set each of the thesis' findings beside this run's, and
-the prose that explains them, from ``measures`` of the sweeps.
+the prose that explains them, from ``measures`` of the sweeps; ``beyond`` the comparisons of
+the sweeps the thesis did not run (``next/``).
 """
 
 import re
 from pathlib import Path
 
-from service.analysis.findings import cartpole, mountaincar
+from service.analysis.findings import beyond, cartpole, mountaincar
 from service.analysis.findings.intervals import FIG_4_9, FIG_4_17, figure_block
 from service.analysis.findings.source import Block, Load, cached
 
@@ -21,6 +22,9 @@ BLOCKS: dict[str, Block] = {
     "fig-4.17": figure_block(FIG_4_17),
     **cartpole.BLOCKS,
     **mountaincar.BLOCKS,
+    # pendulum's are held back: some of its trials diverge (a NaN total return) and the means and the
+    # best configurations are not defined for them yet; mountain car's sweeps still run
+    **{k: v for k, v in beyond.BLOCKS.items() if k not in ("next-pendulum", "next-choosers-mountaincar")},
 }
 
 

@@ -1,0 +1,58 @@
+"""Beyond the thesis (``next/``): its comparison protocol on two new problems, and the two type
+choosers its conclusion proposes beside its own versions, each comparison setting by setting over
+the 4 x 4 step-size grid and best against best, read by the t-test (p < 0.05, and after Holm's
+adjustment over the comparison's 17 tests) and by the interval of P(A > B)."""
+
+from service.analysis.findings.measures import Measured, g, num, p, table
+from service.analysis.findings.source import Block, Compared, Load, compared, count
+
+FOLDER = "next"
+
+
+def _tally(c: Compared, verdict: str) -> str:
+    return " / ".join(str(count(c.settings, field, verdict)) for field in ("by_test", "by_holm", "by_interval"))
+
+
+def _best(m: Measured, digits: int) -> str:
+    return f"{m.shown(m.best(), digits)} ({m.setting(m.best())})"
+
+
+def _row(c: Compared, a: Measured, b: Measured, digits: int) -> list[str]:
+    best = c.best
+    imp = best.improvement
+    return [f"{c.title}: {c.a} vs {c.b}", _tally(c, "A"), _tally(c, "B"), _best(a, digits), _best(b, digits),
+            f"{best.comparison.test}, p = {p(best.comparison.p_value)}, g = {g(best.g)}",
+            f"{num(imp.estimate or 0, 2)} [{num(imp.low or 0, 2)}, {num(imp.high or 0, 2)}]"]
+
+
+HEADER = ["comparison (A vs B)", "settings A better: t-test / Holm / interval",
+          "settings B better: t-test / Holm / interval", "best A (mean ± se)", "best B (mean ± se)",
+          "best vs best", "P(A > B), best vs best [95 %]"]
+
+
+def versus(pairs: list[tuple[str, str, str]], goals: bool = False, digits: int = 0) -> Block:
+    """A comparison table of ``next/``'s sweeps; ``goals``: quoted as goals (steps + return)."""
+    def block(load: Load) -> str:
+        data = load(FOLDER, sorted({k for _, a, b in pairs for k in (a, b)}))
+        measured = {k: (Measured.goals(d) if goals else Measured(d)) for k, d in data.items()}
+        rows = [_row(compared(title, data[a], data[b]), measured[a], measured[b], digits) for title, a, b in pairs]
+        return table(HEADER, rows)
+    return block
+
+
+def _against_single(problem: str, prefix: str) -> list[tuple[str, str, str]]:
+    return [(f"{problem}, {name}", f"{prefix}-{sweep}", f"{prefix}-single")
+            for name, sweep in (("CATV clipped", "catv-clipped"), ("CATV truncated", "catv-truncated"),
+                                ("double actor-critic", "double-ac"))]
+
+
+BLOCKS: dict[str, Block] = {
+    "next-pendulum": versus(_against_single("Pendulum", "pd")),
+    "next-acrobot": versus(_against_single("Acrobot", "acro"), goals=True),
+    "next-choosers-cartpole": versus([
+        ("Cart pole, one critic for both levels", "cp-low-step-shared-critic", "cp-low-step-clipped"),
+        ("Cart pole, SARSA over types", "cp-low-step-catv-chosen", "cp-low-step-catv")], digits=1),
+    "next-choosers-mountaincar": versus([
+        ("Mountain car, one critic for both levels", "mc-double-ac-shared-critic", "mc-double-ac"),
+        ("Mountain car, SARSA over types", "mc-low-step-clipped-chosen", "mc-low-step-clipped")], goals=True),
+}
