@@ -7,7 +7,16 @@ this reference result for result.)"""
 import numpy as np
 import pytest
 
-from tests.reference.thesis_code import CATV_SWITCHES, PROBLEMS, CodeAc, CodeCatv, CodeDoubleAc, Mt19937, code_trial
+from tests.reference.thesis_code import (
+    AC_SWITCHES,
+    CATV_SWITCHES,
+    PROBLEMS,
+    CodeAc,
+    CodeCatv,
+    CodeDoubleAc,
+    Mt19937,
+    code_trial,
+)
 
 MC = dict(alpha_w=0.001, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.0, alpha_r=0.0005, epsilon=0.1,
           truncated=False)
@@ -172,3 +181,19 @@ def test_without_the_fixed_start_mountain_car_starts_anywhere_in_its_range():
         car.reset(rng)
         starts.append(car.state[0])
     assert 0.6 <= min(starts) < 0.62 and 0.78 < max(starts) <= 0.8
+
+
+def test_the_single_level_switches_give_the_text_s_agent():
+    problem = PROBLEMS["cartpole"]
+    off = {name: False for name in AC_SWITCHES}
+    code, text = CodeAc(problem, CP), CodeAc(problem, {**CP, **off})
+    assert set(code.on) == set(AC_SWITCHES) and all(code.on.values())
+    assert (code.scale, text.scale) == (10.0, 1.0)
+    assert (code.critic.decay, text.critic.decay) == (CP["lambda_theta"], CP["lambda_w"])
+    assert (code.coder, text.coder) == (problem.single, problem.multi)
+    x = text.coder.active((0.0, 0.0, 0.0, 0.0))
+    assert text.actor.distribution(x)[1] == pytest.approx(1 / 4) and code.actor.distribution(
+        code.coder.active((0.0, 0.0, 0.0, 0.0)))[1] == pytest.approx(1 / 8)
+    sim = problem.make()
+    sim.reset(Mt19937(0))
+    assert text.initialize(Mt19937(5), sim.state) == pytest.approx(text.actor.a)  # sent as sampled

@@ -319,34 +319,47 @@ PROBLEMS = {"cartpole": CodeProblem("cartpole", CARTPOLE_SINGLE, CARTPOLE_MULTI)
             "mountaincar": CodeProblem("mountaincar", MOUNTAINCAR_SINGLE, MOUNTAINCAR_MULTI)}
 
 
+# the departures of the code's single-level agent from the text, each a switch (True: as the code)
+AC_SWITCHES = {
+    "tenfold_action": "cart pole: the action sent is 10 a (then clipped to a force of +-1 N)",
+    "shared_decay": "cart pole: the critic decays with lambda_theta",
+    "single_level_tiles": "its own tile coder (cart pole 8 tiles x 8 offsets, mountain car 10 offsets), not the "
+                          "multilevel agents' (10 x 10, 16)",
+    "absolute_sigma": "sigma in [1/64, 1/2] from 1/8 (else W/64, W/4, W/8 of its width W = 2)",
+}
+
+
 class CodeAc:
     """``--agent-type 0`` (``gauss_agent``): a TD critic and a Gaussian actor on [-1, 1], sigma in
     [1/64, 1/2], mu0 0, sigma0 1/8; the average reward from the same delta. On cart pole the
-    action sent is 10 a (then clipped to a force of +-1 N), and the critic decays with lambda_theta."""
+    action sent is 10 a (then clipped to a force of +-1 N), and the critic decays with lambda_theta.
+    Each departure is a switch of ``AC_SWITCHES`` (``p[name]``, default True)."""
 
     def __init__(self, problem: CodeProblem, p: dict) -> None:
-        self.problem, self.coder = problem, problem.single
+        self.on = {name: p.get(name, True) for name in AC_SWITCHES}
+        self.problem = problem
+        self.coder = problem.single if self.on["single_level_tiles"] else problem.multi
         fw, total = self.coder.weights(), self.coder.total()
-        lambda_w = p["lambda_theta"] if problem.name == "cartpole" else p["lambda_w"]
+        cartpole = problem.name == "cartpole"
+        lambda_w = p["lambda_theta"] if cartpole and self.on["shared_decay"] else p["lambda_w"]
         self.critic = TdCritic(total, fw, lambda_w, p["alpha_w"])
-        self.actor = GaussianActor(total, fw, -1.0, 1.0, 1 / 64, 1 / 2, 0.0, 1 / 8, p["lambda_theta"],
-                                   p["alpha_theta"], p["truncated"])
+        s_min, s_max, s0 = (1 / 64, 1 / 2, 1 / 8) if self.on["absolute_sigma"] else (2 / 64, 2 / 4, 2 / 8)
+        self.actor = GaussianActor(total, fw, -1.0, 1.0, s_min, s_max, 0.0, s0, p["lambda_theta"], p["alpha_theta"],
+                                   p["truncated"])
+        self.scale = 10.0 if cartpole and self.on["tenfold_action"] else 1.0
         self.alpha_r, self.r_bar = p["alpha_r"], 0.0
-
-    def _sent(self, a: float) -> float:
-        return 10 * a if self.problem.name == "cartpole" else a
 
     def initialize(self, rng: Mt19937, state: list[float]) -> float:
         x = self.coder.active(tuple(state))
         self.critic.x = x
-        return self._sent(self.actor.act(rng, x))
+        return self.scale * self.actor.act(rng, x)
 
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
         delta = self.critic.evaluate(x, reward - self.r_bar, terminal)
         self.actor.learn(delta)
         self.r_bar += self.alpha_r * delta
-        return self._sent(self.actor.act(rng, x))
+        return self.scale * self.actor.act(rng, x)
 
 
 # the departures of the code's CATV from Algorithm 2 and the text, each a switch (True: as the code)
