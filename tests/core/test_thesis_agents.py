@@ -10,6 +10,7 @@ import pytest
 from tests.reference.thesis_code import (
     AC_SWITCHES,
     CATV_SWITCHES,
+    DAC_SWITCHES,
     PROBLEMS,
     CodeAc,
     CodeCatv,
@@ -197,3 +198,37 @@ def test_the_single_level_switches_give_the_text_s_agent():
     sim = problem.make()
     sim.reset(Mt19937(0))
     assert text.initialize(Mt19937(5), sim.state) == pytest.approx(text.actor.a)  # sent as sampled
+
+
+def one_dac_update(w_hat_at_first: float = 0.0, **switches):
+    """A fresh cart-pole DAC initialised at one state (its type critic set to ``w_hat_at_first`` there)
+    and updated at a far one with reward -1."""
+    problem = PROBLEMS["cartpole"]
+    agent, rng, sim = CodeDoubleAc(problem, {**DAC, **switches}), Mt19937(0), problem.make()
+    sim.reset(Mt19937(1))
+    agent.initialize(rng, sim.state)
+    x0 = agent.x
+    agent.w_hat[x0] = w_hat_at_first
+    far = [0.5, 1.0, 0.1, 1.0]
+    agent.update(rng, far, -1.0, False)
+    return agent, x0, problem.multi.active(tuple(far))
+
+
+def test_every_dac_switch_is_documented_and_on_by_default():
+    agent, _, _ = one_dac_update()
+    assert set(agent.on) == set(DAC_SWITCHES) and all(agent.on.values())
+
+
+def test_without_eligibility_at_the_next_state_the_type_actor_learns_at_the_state_it_chose_in():
+    agent, x0, x1 = one_dac_update(eligibility_at_next=False)
+    assert any(agent.theta_hat[i] != 0 for i in x0 if i not in x1)
+    assert all(agent.theta_hat[i] == 0 for i in x1 if i not in x0)
+
+
+def test_without_the_type_levels_average_the_average_reward_moves_with_the_low_levels_error():
+    code, x0, x1 = one_dac_update(0.01)
+    text, _, _ = one_dac_update(0.01, type_level_average=False)
+    delta_hat = -1.0 - 0.01 * len(x0) + 0.01 * len(set(x0) & set(x1))  # r - w_hat x(s) + w_hat x(s')
+    assert code.r_bar == pytest.approx(0.05 * delta_hat)
+    assert text.r_bar == pytest.approx(0.05 * -1.0)  # the low level's delta: its critics know nothing yet
+    assert text.lam_w == DAC["lambda_theta"] and one_dac_update(type_decay_theta=False)[0].lam_w == DAC["lambda_w"]

@@ -286,15 +286,38 @@ class TdCritic(LinearTrace):
         return delta
 
 
-def evaluate_multi(forward: TdCritic, backward: TdCritic, chosen: TdCritic, x_next: list[int], reward: float,
-                   terminal: bool) -> float:
-    """The code's ``evaluate_multi``: the chosen type's critic learns from the best type's value at
-    s'; the other neither pushes nor steps (its trace decays only with its own pushes); both see x'."""
-    best = max(forward.value(x_next), backward.value(x_next))
-    delta = reward + (0.0 if terminal else best) - chosen.value(chosen.x)
-    chosen.push(chosen.x, 1.0)
-    chosen.step(chosen.alpha * delta)
-    forward.x = backward.x = x_next
+def low_level_step(critics: list[TdCritic], actors: list["GaussianActor"], chosen: int, x_next: list[int],
+                   reward: float, terminal: bool, stale: bool = True, best_bootstrap: bool = True) -> float:
+    """The multilevel agents' low level: the chosen type's critic learns from
+    ``r + V(s') - V_chosen(s)``, V(s') the best type's (the code) or the chosen one's.
+
+    ``stale`` (the code's ``evaluate_multi`` and its two ``learn`` calls): the other critic neither
+    pushes nor steps (its trace decays only with its own pushes), and *both* actors learn, each at the
+    features and action it last acted at. Else (Algorithms 1 and 2): every trace decays, only the
+    chosen type's adds its term, every learner steps (the unchosen actor at the chosen one's state,
+    with its own variance there). Every critic then sees x'."""
+    critic = critics[chosen]
+    ahead = max(c.value(x_next) for c in critics) if best_bootstrap else critic.value(x_next)
+    delta = reward + (0.0 if terminal else ahead) - critic.value(critic.x)
+    if stale:
+        critic.push(critic.x, 1.0)
+        critic.step(critic.alpha * delta)
+        for actor in actors:
+            actor.learn(delta)
+    else:
+        for k, c in enumerate(critics):
+            c.push(c.x, 1.0 if k == chosen else 0.0)
+            c.step(c.alpha * delta)
+        at, a = actors[chosen].x, actors[chosen].a
+        for k, actor in enumerate(actors):
+            d_mu, d_pref, variance = actor.gradients(at, a)
+            scale = 1.0 if k == chosen else 0.0
+            actor.mu.push(at, d_mu * scale)
+            actor.mu.step(actor.alpha * variance * delta)
+            actor.pref.push(at, d_pref * scale)
+            actor.pref.step(actor.alpha * variance * delta)
+    for c in critics:
+        c.x = x_next
     return delta
 
 
@@ -435,37 +458,23 @@ class CodeCatv:
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
         r = reward - self.r_bar if self.average_reward else reward
-        forward, backward = self.critics
-        if self.on["stale_unchosen"]:
-            delta = evaluate_multi(forward, backward, self.critics[self.chosen], x, r, terminal)
-            for actor in self.actors:
-                actor.learn(delta)
-        else:
-            delta = self._learn_all(x, r, terminal)
+        delta = low_level_step(self.critics, self.actors, self.chosen, x, r, terminal, self.on["stale_unchosen"])
         if self.average_reward:
             self.r_bar += self.alpha_r * delta
         self.chosen = self._choose(x)
         return self._act(rng, x)
 
-    def _learn_all(self, x: list[int], r: float, terminal: bool) -> float:
-        """Algorithm 2's step: every trace decays, only the chosen type's adds its term, every
-        learner steps (the unchosen actor at the chosen one's state, with its own variance there)."""
-        chosen_critic, chosen_actor = self.critics[self.chosen], self.actors[self.chosen]
-        best = max(c.value(x) for c in self.critics)
-        delta = r + (0.0 if terminal else best) - chosen_critic.value(chosen_critic.x)
-        for k, critic in enumerate(self.critics):
-            critic.push(critic.x, 1.0 if k == self.chosen else 0.0)
-            critic.step(critic.alpha * delta)
-            critic.x = x
-        at, a = chosen_actor.x, chosen_actor.a
-        for k, actor in enumerate(self.actors):
-            d_mu, d_pref, variance = actor.gradients(at, a)
-            scale = 1.0 if k == self.chosen else 0.0
-            actor.mu.push(at, d_mu * scale)
-            actor.mu.step(actor.alpha * variance * delta)
-            actor.pref.push(at, d_pref * scale)
-            actor.pref.step(actor.alpha * variance * delta)
-        return delta
+
+# the departures of the code's double actor-critic from Algorithm 1, each a switch (True: as the code)
+DAC_SWITCHES = {
+    "type_level_average": "the average reward moves with the type level's error (else the low level's)",
+    "raw_low_reward": "the low level learns from the raw reward (else r - r_bar)",
+    "best_type_bootstrap": "the low level bootstraps from the best type's value at s' (else the chosen type's)",
+    "eligibility_at_next": "the softmax's probabilities and eligibility are taken at s' (else at s)",
+    "type_decay_theta": "the type critic's trace decays with lambda_theta (else lambda_w)",
+    "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample",
+    "shared_exploration": "the type stream is seeded 0 for every trial (else from the trial's seed)",
+}
 
 
 class CodeDoubleAc:
@@ -480,7 +489,8 @@ class CodeDoubleAc:
     code's --alpha-u / --alpha-v), alpha_w / alpha_theta the Gaussian critics / actors (--alpha-vv /
     --alpha-uu). On cart pole it runs on the CATV's tile coder (the code's crashes, design §13)."""
 
-    def __init__(self, problem: CodeProblem, p: dict) -> None:
+    def __init__(self, problem: CodeProblem, p: dict, seed: int = 0) -> None:
+        self.on = {name: p.get(name, True) for name in DAC_SWITCHES}
         self.problem, self.coder = problem, problem.multi
         fw, total = self.coder.weights(), self.coder.total()
         self.n = total
@@ -490,8 +500,9 @@ class CodeDoubleAc:
         self.actors = [GaussianActor(total, fw, -1.0, 1.0, 1 / 64, 1 / 4, mu0, 1 / 8, p["lambda_theta"],
                                      p["alpha_theta"], p["truncated"]) for mu0 in (0.5, -0.5)]
         self.lam, self.alpha_w_hat, self.alpha_theta_hat = p["lambda_theta"], p["alpha_w_hat"], p["alpha_theta_hat"]
+        self.lam_w = p["lambda_theta"] if self.on["type_decay_theta"] else p["lambda_w"]
         self.alpha_r, self.r_bar = p["alpha_r"], 0.0
-        self.types = Mt19937(0)
+        self.types = Mt19937(0 if self.on["shared_exploration"] else seed + 1_000_003)
         self.x: list[int] = []
         self.chosen = 1
 
@@ -515,25 +526,27 @@ class CodeDoubleAc:
 
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
-        p_b = self._p_backward(x)
-        delta_hat = reward - self.r_bar
+        at = x if self.on["eligibility_at_next"] else self.x  # where the softmax's eligibility is taken
+        p_b = self._p_backward(at)
+        r_bar = self.r_bar  # this step's; both levels see the same
+        delta_hat = reward - r_bar
         self.z_theta *= self.lam
-        self.z_w *= self.lam
+        self.z_w *= self.lam_w
         for i in self.x:
             delta_hat -= self.w_hat[i]
             self.z_w[i] += 1.0
         if not terminal:
             delta_hat += sum(self.w_hat[i] for i in x)
-        self.r_bar += self.alpha_r * delta_hat
         backward = 1.0 if self.chosen == 1 else 0.0
-        for i in x:
+        for i in at:
             self.z_theta[i] += backward - p_b
             self.z_theta[i + self.n] += (1.0 - backward) - (1.0 - p_b)
         self.w_hat += self.alpha_w_hat * delta_hat * self.z_w
         self.theta_hat += self.alpha_theta_hat * delta_hat * self.z_theta
-        delta = evaluate_multi(self.critics[0], self.critics[1], self.critics[self.chosen], x, reward, terminal)
-        for actor in self.actors:
-            actor.learn(delta)
+        low_reward = reward if self.on["raw_low_reward"] else reward - r_bar
+        delta = low_level_step(self.critics, self.actors, self.chosen, x, low_reward, terminal,
+                               self.on["stale_unchosen"], self.on["best_type_bootstrap"])
+        self.r_bar += self.alpha_r * (delta_hat if self.on["type_level_average"] else delta)
         self.x = x
         self.chosen = self._choose(x)
         return self.actors[self.chosen].act(rng, x)
@@ -549,8 +562,8 @@ def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[fl
     sim = problem.make(p)
     sim.reset(init_rng)
     sim.reset(init_rng)
-    learner = CodeCatv(problem, p, seed) if agent == "thesis_catv" else \
-        {"thesis_ac": CodeAc, "thesis_double_ac": CodeDoubleAc}[agent](problem, p)
+    learner = CodeAc(problem, p) if agent == "thesis_ac" else \
+        {"thesis_catv": CodeCatv, "thesis_double_ac": CodeDoubleAc}[agent](problem, p, seed)
     action = learner.initialize(agent_rng, sim.state)
     total, events = 0.0, 0
     for _ in range(steps):
