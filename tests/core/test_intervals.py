@@ -212,3 +212,12 @@ def test_resampling_is_reproducible_and_seeded():
     assert stats.bootstrap_interval(x, seed=(0, 17)) != stats.bootstrap_interval(x, seed=(0, 18))
     with pytest.raises(ValueError, match="level"):
         stats.bootstrap_interval(x, level=1.0)
+
+
+def test_sensitivity_never_takes_a_diverged_configuration_for_the_best():
+    diverged = np.array([np.nan, 100.0, 100.0])
+    result = stats.sensitivity([[np.array([1.0, 2.0, 3.0]), diverged], [np.array([5.0, 6.0, 7.0])]], reps=200)
+    assert result.best == [0, 0] and result.values[0].estimate == pytest.approx(2.0)
+    assert result.spread.estimate == pytest.approx(4.0) and result.spread.low is not None
+    alone = stats.sensitivity([[diverged], [np.array([5.0, 6.0, 7.0])]], reps=200)
+    assert alone.values[0].estimate is None and alone.spread.estimate is None

@@ -137,3 +137,9 @@ def test_curve_summary_is_the_mean_and_scipys_standard_error_point_by_point():
     one_mean, one_se = curve_summary(runs[:1])
     assert (one_mean == runs[0]).all() and (one_se == 0).all()
     assert [len(x) for x in curve_summary(np.zeros((0, 20)))] == [0, 0]
+
+
+def test_a_sample_with_a_diverged_run_is_never_the_best():
+    assert best({"a": [1.0, 2.0], "b": [float("nan"), 50.0], "c": [float("-inf"), 60.0]}) == "a"
+    with pytest.raises(ValueError, match="finite"):
+        best({"b": [float("nan"), 5.0]})
