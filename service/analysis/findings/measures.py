@@ -5,6 +5,7 @@ formatting of the prose (signed numbers with a true minus, ranges, p-values, Gre
 ``findings`` writes its sentences from these, so that a figure in them is read from the
 database, never typed."""
 
+import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -50,14 +51,19 @@ class Measured:
     def mean(self, **where: Any) -> float:
         return float(self.one(**where)["mean"]) + self.offset
 
+    def finite(self) -> list[dict[str, Any]]:
+        """The configurations with a mean (none of their runs diverged)."""
+        return [c for c in self.configs() if c["mean"] is not None and math.isfinite(c["mean"])]
+
     def best(self) -> dict[str, Any]:
-        return max(self.configs(), key=lambda c: c["mean"])
+        """As ``stats.best``: a configuration with a diverged run is never the best."""
+        return max(self.finite(), key=lambda c: c["mean"])
 
     def best_mean(self) -> float:
         return float(self.best()["mean"]) + self.offset
 
     def worst(self) -> dict[str, Any]:
-        return min(self.configs(), key=lambda c: c["mean"])
+        return min(self.finite(), key=lambda c: c["mean"])
 
     def shown(self, config: dict[str, Any], digits: int = 0) -> str:
         """A configuration's mean ± se, as quoted."""
