@@ -170,8 +170,10 @@ def test_enqueue_expands_the_grid(sessions):
     assert all(r["n"] == 0 and r["mean"] is None for r in rows)
 
 
-def _claim_loop(url, worker, out, batch=7):
+def _claim_loop(url, worker, out, batch=7, ready=None):
     sessions = make_sessionmaker(make_engine(url))
+    if ready is not None:  # start together: on a busy machine one could finish before the other began
+        ready.wait()
     while True:
         with session_scope(sessions) as session:
             got = queue.claim_pending_trials(session=session, worker=worker, limit=batch, lease_seconds=60)
@@ -190,8 +192,8 @@ def _claim_process(url, worker, conn):
 def test_two_dispatchers_claim_disjoint_sets_covering_everything(db_url, sessions, engine):
     submit(sessions, grid={"alpha_r": [0.001 * (i + 1) for i in range(100)]}, seeds=20)  # 2,000 trials
     if engine.dialect.name == "sqlite":  # threads on SQLite
-        got = [[], []]
-        threads = [threading.Thread(target=_claim_loop, args=(db_url, f"w{i}", got[i])) for i in range(2)]
+        got, ready = [[], []], threading.Barrier(2)
+        threads = [threading.Thread(target=_claim_loop, args=(db_url, f"w{i}", got[i], 7, ready)) for i in range(2)]
         for t in threads:
             t.start()
         for t in threads:

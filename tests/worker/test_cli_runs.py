@@ -114,7 +114,9 @@ def test_reproduce_against_a_service_with_specs_from_two_folders(service, tmp_pa
     assert "## tiny-ac:" in text and "## tiny-catv:" in text
     assert not (out / "mlsweep.db").exists()
     err = capsys.readouterr().err
-    ids = {line.split(": sweep ")[0]: int(line.split(": sweep ")[1]) for line in err.splitlines() if ": sweep " in line}
+    # "tiny-ac: sweep 1, 4 to run, about ..."
+    ids = {line.split(": sweep ")[0]: int(line.split(": sweep ")[1].split(",")[0])
+           for line in err.splitlines() if ": sweep " in line}
     assert set(ids) == {"tiny-ac", "tiny-catv"}
     assert main(["status", str(ids["tiny-catv"]), "--url", service]) == 0
     assert "'tiny catv': done" in capsys.readouterr().out
