@@ -390,7 +390,8 @@ def _best_of(configs: Sequence[np.ndarray], estimator: Estimator, reps: int,
              rng: np.random.Generator) -> tuple[int, float, np.ndarray] | None:
     """The best configuration's place and estimate (the first on ties), and the best of them in
     each resample (None if none ran); a configuration with a non-finite run is never the best."""
-    ran = [(i, _runs_by_tasks(c)) for i, c in enumerate(configs) if np.size(c) and np.all(np.isfinite(c))]
+    ran = [(i, x) for i, c in enumerate(configs)
+           if (x := _runs_by_tasks(c)).size and np.all(np.isfinite(x))]  # a missing value (None) is NaN
     if not ran:  # none ran, or every one has a run whose learning diverged
         return None
     estimates = [float(ESTIMATORS[estimator](c.ravel())) for _, c in ran]

@@ -221,3 +221,8 @@ def test_sensitivity_never_takes_a_diverged_configuration_for_the_best():
     assert result.spread.estimate == pytest.approx(4.0) and result.spread.low is not None
     alone = stats.sensitivity([[diverged], [np.array([5.0, 6.0, 7.0])]], reps=200)
     assert alone.values[0].estimate is None and alone.spread.estimate is None
+
+
+def test_a_missing_run_counts_as_diverged():
+    result = stats.sensitivity([[np.array([None, 100.0], dtype=object), np.array([1.0, 2.0])]], reps=50)
+    assert result.best == [1]

@@ -22,9 +22,9 @@ BLOCKS: dict[str, Block] = {
     "fig-4.17": figure_block(FIG_4_17),
     **cartpole.BLOCKS,
     **mountaincar.BLOCKS,
-    # pendulum's are held back: some of its trials diverge (a NaN total return) and the means and the
-    # best configurations are not defined for them yet; mountain car's sweeps still run
-    **{k: v for k, v in beyond.BLOCKS.items() if k not in ("next-pendulum", "next-choosers-mountaincar")},
+    # pendulum's is held back: some of its trials diverge (a NaN total return), and what a diverged
+    # run counts as in a mean or a t-test is not decided yet
+    **{k: v for k, v in beyond.BLOCKS.items() if k != "next-pendulum"},
 }
 
 
