@@ -10,6 +10,7 @@ its bootstrap intervals (of the mean and of the interquartile mean), the reward 
 the final 10 % of steps and (mountain car) the step by which the first goal was reached.
 """
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -57,9 +58,14 @@ def grid_axes(spec: dict[str, Any]) -> list[tuple[str, list[Any]]]:
     return [(name, list(values)) for name, values in spec.get("grid", {}).items()]
 
 
+DIVERGED = "diverged"  # a cell of a configuration with a run whose learning diverged (a NaN return)
+
+
 def _fmt(mean: float | None, se: float | None) -> str:
     if mean is None:
         return "-"
+    if not math.isfinite(mean):
+        return DIVERGED
     return f"{mean:.1f} ± {se:.1f}" if se is not None else f"{mean:.1f}"
 
 
@@ -102,7 +108,11 @@ def config_table(data: SweepData, field: str = "mean") -> str:
 
 
 def _interval(i: stats.Interval, digits: int = 1) -> str:
-    return "-" if i.low is None or i.high is None else f"[{i.low:.{digits}f}, {i.high:.{digits}f}]"
+    if i.low is None or i.high is None:
+        return "-"
+    if not (math.isfinite(i.low) and math.isfinite(i.high)):
+        return DIVERGED
+    return f"[{i.low:.{digits}f}, {i.high:.{digits}f}]"
 
 
 def interval_table(data: SweepData, estimator: stats.Estimator) -> str:
@@ -113,7 +123,7 @@ def interval_table(data: SweepData, estimator: stats.Estimator) -> str:
     def cell(c: dict[str, Any]) -> str:
         i = stats.bootstrap_interval(by_id.get(c["config_id"], []), estimator, LEVEL, "percentile", REPS,
                                      seed=(0, c["config_id"]))
-        if estimator == "mean" or i.estimate is None:
+        if estimator == "mean" or i.estimate is None or not math.isfinite(i.estimate):
             return _interval(i)
         return f"{i.estimate:.1f} {_interval(i)}"
 
@@ -408,6 +418,18 @@ def compute_summary(sweeps: dict[str, SweepData]) -> str:
             f"{sum(seconds.values()) / 3600:.2f} core-hours.")
 
 
+def diverged_note(data: SweepData) -> list[str]:
+    """A warning paragraph where runs diverged (a non-finite total return, stored as none)."""
+    bad = [t for t in data.trials if t["status"] == "done" and (t["total_return"] is None
+                                                                 or not math.isfinite(t["total_return"]))]
+    if not bad:
+        return []
+    configs = len({t["config_id"] for t in bad})
+    return [f"**{len(bad)} runs of {configs} configurations diverged** (their total return is not a number): those "
+            f"configurations' means and intervals read `{DIVERGED}`, they are never taken for the best, and the "
+            "tests and probabilities of improvement that involve them are not meaningful yet.", ""]
+
+
 def write_report(sweeps: dict[str, SweepData], out: Path, header: str, comparisons: Comparisons) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     parts = [f"# Reproduction of the thesis' experiments\n\n{header} {compute_summary(sweeps)}\n"]
@@ -417,6 +439,7 @@ def write_report(sweeps: dict[str, SweepData], out: Path, header: str, compariso
         parts += [f"## {name}" if name.startswith(f"{key}:") else f"## {key}: {name}", "",
                   f"{d.spec['env']}, {d.spec['algorithm']}, {len(d.configs)} configurations, "
                   f"{d.spec['steps']:,} steps, {len(d.trials) // max(1, len(d.configs))} seeds each.", "",
+                  *diverged_note(d),
                   "Total return, mean ± standard error:", "", config_table(d), "",
                   f"Total return, {LEVEL:.0%} bootstrap interval of the mean (percentile, {REPS:,} resamples of "
                   "the seeds):", "", interval_table(d, "mean"), "",
