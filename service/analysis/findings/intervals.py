@@ -2,7 +2,7 @@
 verdicts (p < 0.05, and after Holm's adjustment over a family the block names) beside the
 verdicts of the 95 % bootstrap interval of the probability of improvement P(A > B)."""
 
-from service.analysis.findings.source import Block, Compared, Load, compared, count
+from service.analysis.findings.source import Block, Compared, Load, agreeing, compared, count
 from service.analysis.report import Reading
 
 
@@ -16,7 +16,7 @@ def summary_table(comparisons: list[Compared]) -> str:
              "interval of P(A > B): settings | best vs best: t-test, interval | the readings agree |",
              "|---|---|---|---|---|---|"]
     for c in comparisons:
-        agree = sum(1 for r in c.rows if r.by_test == r.by_interval)
+        agree = agreeing(c)
         lines.append(f"| {c.title}: {c.a} vs {c.b} | {_tally(c.settings, 'by_test')} | "
                      f"{_tally(c.settings, 'by_holm')} | {_tally(c.settings, 'by_interval')} | "
                      f"{c.best.by_test}, {c.best.by_interval} | {agree} of {len(c.rows)} |")

@@ -7,7 +7,7 @@ from typing import Any
 
 from service.analysis.findings.intervals import FIG_4_17, figure
 from service.analysis.findings.measures import Measured, g, num, p, params_of, same, setting, span, table
-from service.analysis.findings.source import STEP_SIZES, Block, Compared, Load, compared, count, read_as
+from service.analysis.findings.source import STEP_SIZES, Block, Compared, Load, agreeing, compared, count, read_as
 from service.analysis.report import Reading, final_rate, first_goal, readings
 
 SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-low-step-truncated",
@@ -117,14 +117,10 @@ def _multilevel_vs_single(clipped: Compared, truncated: Compared, clipped_vs_tru
             f"truncated significantly different at {differ} settings"
             ", where the thesis found them different at almost every setting",
             "**agrees** on multilevel vs single-level; disagrees on clipped vs truncated",
-            f"agrees: the interval's verdict is the t-test's at {_count_agree(clipped)} of {len(clipped.rows)} "
-            f"comparisons (clipped) and {_count_agree(truncated)} of {len(truncated.rows)} (truncated); clipped vs "
+            f"agrees: the interval's verdict is the t-test's at {agreeing(clipped)} of {len(clipped.rows)} "
+            f"comparisons (clipped) and {agreeing(truncated)} of {len(truncated.rows)} (truncated); clipped vs "
             f"truncated: best against best the interval reads {_word(clipped_vs_truncated.best.by_interval)}, the "
             f"t-test {_word(clipped_vs_truncated.best.by_test)}"]
-
-
-def _count_agree(c: Compared) -> int:
-    return sum(1 for r in c.rows if r.by_test == r.by_interval)
 
 
 def _word(verdict: str) -> str:

@@ -35,6 +35,11 @@ def count(rows: list[Reading], field: str, verdict: str) -> int:
     return sum(1 for r in rows if getattr(r, field) == verdict)
 
 
+def agreeing(c: Compared) -> int:
+    """How many of the comparison's rows the t-test and the interval read alike."""
+    return sum(1 for r in c.rows if r.by_test == r.by_interval)
+
+
 def read_as(c: Compared, verdict: str) -> list[str]:
     """The settings the comparison's t-test reads as ``verdict``, in Greek."""
     return [setting(r.setting) for r in c.settings if r.by_test == verdict]
