@@ -120,8 +120,15 @@ def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: floa
     # assignment to the strided columns takes 9 times as long: a tiny trial's largest cost)
     w = np.zeros((n_features, k)) if not initial.any() else np.tile(initial, n_features).reshape(n_features, k)
     return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((k, ring)), np.zeros((k, ring)),
-                 np.zeros((k, ring)),
-                 lam ** np.arange(length - 1, -1, -1, dtype=np.float64), np.full(1, -1, dtype=np.int64))
+                 np.zeros((k, ring)), decays(lam, length), np.full(1, -1, dtype=np.int64))
+
+
+def decays(lam: float, length: int) -> np.ndarray:
+    """lambda^(L-1-q) for q < L, each by the C library's pow: NumPy's own power on an array takes
+    its AVX-512 routines on a CPU that has them, whose last bits differ, and a trial then depends
+    on the machine it ran on (seen: a 3,000-step cart pole trial failed 48 times on an Intel Xeon
+    and 56 on an AMD EPYC)."""
+    return np.array([math.pow(lam, q) for q in range(length - 1, -1, -1)], dtype=np.float64)
 
 
 @compiled
