@@ -21,6 +21,18 @@ Answers where a test is undefined (never a NaN or an infinity):
   different means (a difference without noise), else p = 1 (no evidence);
 - summaries: ``mean`` None for no values, ``sd`` and ``se`` None for fewer than 2.
 
+A run whose learning diverged has a non-finite total return (NaN; the database
+stores it as none). It is a result, the algorithm's failure at that setting, not a
+missing value, so it is neither dropped nor given a number:
+
+- whatever averages returns is undefined for a sample with a diverged run: the
+  mean, sd and se (None, with the count in ``diverged``), the t-test (``test``
+  "diverged", its p-values None: the family of an adjustment is the tests that were
+  defined), Hedges' g, the IQM and the bootstrap intervals of either;
+- whatever only orders returns ranks a diverged run below every finite one, two
+  diverged runs alike: the probability of improvement and performance profiles;
+- a sample with a diverged run is never the best (``best``, ``sensitivity``).
+
 Wherever SciPy gives a finite answer, that answer is the one returned.
 
 Beyond the thesis (Agarwal et al., NeurIPS 2021; Patterson et al., JMLR 2024): the
@@ -58,6 +70,7 @@ class Summary:
     mean: float | None
     sd: float | None
     se: float | None
+    diverged: int = 0  # runs with a non-finite value
 
 
 @dataclass(frozen=True)
@@ -70,12 +83,17 @@ class Comparison:
     normal_b: bool
     shapiro_p_a: float | None
     shapiro_p_b: float | None
-    variance_test: str  # "bartlett" or "levene"
-    variance_p: float
+    variance_test: str  # "bartlett", "levene", or "none" (a sample diverged)
+    variance_p: float | None
     equal_var: bool
-    test: str  # "student" or "welch"
-    p_value: float
+    test: str  # "student", "welch", or "diverged" (no test: a sample has a diverged run)
+    p_value: float | None
     significant: bool
+
+
+def diverged(values: Sequence[float] | np.ndarray) -> int:
+    """How many of the runs diverged (a non-finite value; a missing one, None, is NaN)."""
+    return int(np.count_nonzero(~np.isfinite(np.asarray(values, dtype=np.float64))))
 
 
 def summarize(values: Sequence[float] | np.ndarray) -> Summary:
@@ -83,6 +101,8 @@ def summarize(values: Sequence[float] | np.ndarray) -> Summary:
     n = len(x)
     if n == 0:
         return Summary(0, None, None, None)
+    if bad := diverged(x):
+        return Summary(n, None, None, None, bad)
     mean = float(np.mean(x))
     if n < 2:
         return Summary(n, mean, None, None)
@@ -116,6 +136,9 @@ def compare(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray, al
         raise ValueError("alpha must be in (0, 1)")
     x = np.asarray(a, dtype=np.float64)
     y = np.asarray(b, dtype=np.float64)
+    if diverged(x) or diverged(y):
+        return Comparison(len(x), len(y), summarize(x).mean, summarize(y).mean, False, False, None, None,
+                          "none", None, False, "diverged", None, False)
     normal_a, p_a = normality(x, alpha)
     normal_b, p_b = normality(y, alpha)
     variance_test = "bartlett" if normal_a and normal_b else "levene"
@@ -164,7 +187,7 @@ def hedges_g(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -
     undefined (a sample of fewer than two, or no spread in either)."""
     x, y = np.asarray(a, float), np.asarray(b, float)
     n1, n2 = len(x), len(y)
-    if n1 < 2 or n2 < 2:
+    if n1 < 2 or n2 < 2 or diverged(x) or diverged(y):
         return None
     pooled = math.sqrt(((n1 - 1) * x.var(ddof=1) + (n2 - 1) * y.var(ddof=1)) / (n1 + n2 - 2))
     if pooled == 0:
@@ -173,9 +196,16 @@ def hedges_g(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -
     return float((x.mean() - y.mean()) / pooled * correction)
 
 
-def holm(p_values: Sequence[float]) -> list[float]:
-    """Holm's step-down adjustment of a family of p-values, in the input order (the family is
-    what the caller passes: say which it is wherever an adjusted value is shown)."""
+def _defined(adjust: Callable[[list[float]], list[float]], p_values: Sequence[float | None]) -> list[float | None]:
+    """``adjust`` over the p-values that are defined (the family), None where a test was not."""
+    known = [(i, p) for i, p in enumerate(p_values) if p is not None]
+    out: list[float | None] = [None] * len(p_values)
+    for (i, _), q in zip(known, adjust([p for _, p in known]), strict=True):
+        out[i] = q
+    return out
+
+
+def _holm(p_values: list[float]) -> list[float]:
     order = sorted(range(len(p_values)), key=lambda i: p_values[i])
     adjusted = [0.0] * len(p_values)
     running = 0.0
@@ -186,9 +216,7 @@ def holm(p_values: Sequence[float]) -> list[float]:
     return adjusted
 
 
-def benjamini_hochberg(p_values: Sequence[float]) -> list[float]:
-    """Benjamini and Hochberg's step-up adjustment (the false discovery rate), in the input
-    order: less strict than Holm's, which bounds the chance of any false positive."""
+def _benjamini_hochberg(p_values: list[float]) -> list[float]:
     m = len(p_values)
     order = sorted(range(m), key=lambda i: p_values[i], reverse=True)
     adjusted = [0.0] * m
@@ -197,6 +225,19 @@ def benjamini_hochberg(p_values: Sequence[float]) -> list[float]:
         running = min(running, m / (m - back) * p_values[i])
         adjusted[i] = running
     return adjusted
+
+
+def holm(p_values: Sequence[float | None]) -> list[float | None]:
+    """Holm's step-down adjustment of a family of p-values, in the input order (the family is
+    what the caller passes, less the tests that were not defined: say which it is wherever an
+    adjusted value is shown)."""
+    return _defined(_holm, p_values)
+
+
+def benjamini_hochberg(p_values: Sequence[float | None]) -> list[float | None]:
+    """Benjamini and Hochberg's step-up adjustment (the false discovery rate), in the input
+    order: less strict than Holm's, which bounds the chance of any false positive."""
+    return _defined(_benjamini_hochberg, p_values)
 
 
 def curve_summary(curves: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -250,7 +291,7 @@ def iqm(scores: Sequence[float] | np.ndarray) -> float | None:
     """The interquartile mean: the mean of the middle half (a quarter of the values cut at
     each end, rounded down, as SciPy's trim_mean and rliable cut them)."""
     x = np.asarray(scores, dtype=np.float64).ravel()
-    return float(stats.trim_mean(x, 0.25)) if len(x) else None
+    return float(stats.trim_mean(x, 0.25)) if len(x) and not diverged(x) else None
 
 
 def _iqm_along(x: np.ndarray, axis: int = -1) -> np.ndarray:
@@ -318,7 +359,7 @@ def bootstrap_interval(scores: Sequence[float] | np.ndarray, estimator: Estimato
     the stratified percentile interval (rliable's) or BCa (one task only)."""
     levels = _tails(level)
     x = _runs_by_tasks(scores)
-    if x.size == 0:
+    if x.size == 0 or diverged(x.ravel()):
         return Interval(None, None, None)
     estimate = float(ESTIMATORS[estimator](x.ravel()))
     boot = bootstrap_distribution(x, estimator, reps, seed)
@@ -331,8 +372,14 @@ def bootstrap_interval(scores: Sequence[float] | np.ndarray, estimator: Estimato
     return Interval(estimate, *_quantiles(boot, *levels))
 
 
+def _ranked(x: np.ndarray) -> np.ndarray:
+    """The runs as they order: a diverged run below every finite one, diverged runs alike."""
+    return np.where(np.isfinite(x), x, -np.inf)
+
+
 def _improvement(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """P(X > Y) + P(X = Y) / 2 over the last two axes' runs (…, runs, tasks), tasks averaged."""
+    """P(X > Y) + P(X = Y) / 2 over the last two axes' runs (…, runs, tasks), tasks averaged
+    (``x`` and ``y`` already ``_ranked``)."""
     gt = (x[..., :, None, :] > y[..., None, :, :]).mean(axis=(-3, -2))
     eq = (x[..., :, None, :] == y[..., None, :, :]).mean(axis=(-3, -2))
     return np.asarray((gt + eq / 2).mean(axis=-1))
@@ -341,7 +388,7 @@ def _improvement(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray) -> float | None:
     """P(X > Y), ties counted half (the Mann–Whitney U over nx·ny), averaged over tasks: the
     chance that a run of X beats a run of Y; None when either has no runs."""
-    a, b = _runs_by_tasks(x), _runs_by_tasks(y)
+    a, b = _ranked(_runs_by_tasks(x)), _ranked(_runs_by_tasks(y))
     if a.size == 0 or b.size == 0:
         return None
     return float(_improvement(a, b))
@@ -350,7 +397,7 @@ def probability_of_improvement(x: Sequence[float] | np.ndarray, y: Sequence[floa
 def improvement_interval(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray, level: float = 0.95,
                          reps: int = 2000, seed: Seed = 0) -> Interval:
     """P(X > Y) and its percentile interval, X's and Y's runs resampled independently."""
-    a, b = _runs_by_tasks(x), _runs_by_tasks(y)
+    a, b = _ranked(_runs_by_tasks(x)), _ranked(_runs_by_tasks(y))
     if a.size == 0 or b.size == 0:
         return Interval(None, None, None)
     rng = np.random.default_rng(seed)
@@ -362,8 +409,9 @@ def improvement_interval(x: Sequence[float] | np.ndarray, y: Sequence[float] | n
 
 
 def thresholds(samples: Sequence[np.ndarray], points: int = 101) -> list[float]:
-    """Evenly spaced thresholds from the lowest score to the highest of all the samples."""
+    """Evenly spaced thresholds from the lowest finite score to the highest of all the samples."""
     values = [np.asarray(s, dtype=np.float64).ravel() for s in samples]
+    values = [v[np.isfinite(v)] for v in values]
     values = [v for v in values if len(v)]
     if not values:
         return []
@@ -373,8 +421,8 @@ def thresholds(samples: Sequence[np.ndarray], points: int = 101) -> list[float]:
 
 def performance_profile(scores: Sequence[float] | np.ndarray, taus: Sequence[float], level: float = 0.95,
                         reps: int = 2000, seed: Seed = 0) -> Profile:
-    """The fraction of runs scoring above each threshold (rliable's run-score distribution),
-    with its stratified percentile band."""
+    """The fraction of runs scoring above each threshold (rliable's run-score distribution; a
+    diverged run is above none), with its stratified percentile band."""
     x = _runs_by_tasks(scores)
     t = np.asarray(taus, dtype=np.float64)
     if x.size == 0:

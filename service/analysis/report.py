@@ -10,7 +10,6 @@ its bootstrap intervals (of the mean and of the interquartile mean), the reward 
 the final 10 % of steps and (mountain car) the step by which the first goal was reached.
 """
 
-import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,9 +63,12 @@ DIVERGED = "diverged"  # a cell of a configuration with a run whose learning div
 def _fmt(mean: float | None, se: float | None) -> str:
     if mean is None:
         return "-"
-    if not math.isfinite(mean):
-        return DIVERGED
     return f"{mean:.1f} ± {se:.1f}" if se is not None else f"{mean:.1f}"
+
+
+def _diverged(c: dict[str, Any]) -> str | None:
+    """The cell of a configuration with diverged runs (none if it has none)."""
+    return f"{DIVERGED} ({c['diverged']} of {c['n']})" if c.get("diverged") else None
 
 
 def _value(v: Any) -> str:
@@ -104,14 +106,12 @@ def grid_table(data: SweepData, cell: Callable[[dict[str, Any]], str], heading: 
 def config_table(data: SweepData, field: str = "mean") -> str:
     """Mean ± standard error of each configuration."""
     se_field = "se" if field == "mean" else "events_se"
-    return grid_table(data, lambda c: _fmt(c[field], c[se_field]), "mean ± se")
+    return grid_table(data, lambda c: (field == "mean" and _diverged(c)) or _fmt(c[field], c[se_field]), "mean ± se")
 
 
 def _interval(i: stats.Interval, digits: int = 1) -> str:
     if i.low is None or i.high is None:
         return "-"
-    if not (math.isfinite(i.low) and math.isfinite(i.high)):
-        return DIVERGED
     return f"[{i.low:.{digits}f}, {i.high:.{digits}f}]"
 
 
@@ -121,9 +121,11 @@ def interval_table(data: SweepData, estimator: stats.Estimator) -> str:
     by_id = returns_by_config(data)
 
     def cell(c: dict[str, Any]) -> str:
+        if bad := _diverged(c):
+            return bad
         i = stats.bootstrap_interval(by_id.get(c["config_id"], []), estimator, LEVEL, "percentile", REPS,
                                      seed=(0, c["config_id"]))
-        if estimator == "mean" or i.estimate is None or not math.isfinite(i.estimate):
+        if estimator == "mean" or i.estimate is None:
             return _interval(i)
         return f"{i.estimate:.1f} {_interval(i)}"
 
@@ -297,13 +299,14 @@ def improvement_of(x: Sample, y: Sample) -> stats.Interval:
 
 @dataclass(frozen=True)
 class Reading:
-    """One comparison of a table, read three ways: "A", "B" or "same"."""
+    """One comparison of a table, read three ways: "A", "B" or "same" (``NO_TEST`` where a
+    sample has a diverged run and a test is not defined)."""
     setting: str
     a: str  # the sweeps' keys
     b: str
     comparison: stats.Comparison
     g: float | None  # Hedges' g
-    p_holm: float  # over the rows of the table (the family)
+    p_holm: float | None  # over the rows of the table whose test is defined (the family)
     improvement: stats.Interval  # P(A > B)
     by_test: str  # p < alpha
     by_holm: str  # the Holm-adjusted p < alpha
@@ -319,8 +322,9 @@ def readings(parts: list[SweepData], keys: Sequence[str], alpha: float = 0.05) -
     for (setting, i, j, x, y), c, p_holm in zip(pairs, tests, stats.holm([c.p_value for c in tests]), strict=True):
         imp = improvement_of(x, y)
         by_test = t_test_reading(c)
+        by_holm = by_test if p_holm is None or p_holm < alpha else "same"
         out.append(Reading(setting, parts[i].key, parts[j].key, c, stats.hedges_g(x.returns, y.returns), p_holm, imp,
-                           by_test, by_test if p_holm < alpha else "same", interval_reading(imp)))
+                           by_test, by_holm, interval_reading(imp)))
     return out
 
 
@@ -337,19 +341,33 @@ def algorithm_comparison(title: str, parts: list[SweepData], keys: Sequence[str]
         mb = "-" if c.mean_b is None else f"{c.mean_b:.1f}"
         gs = "-" if r.g is None else f"{r.g:.2f}"
         p_imp = "-" if imp.estimate is None else f"{imp.estimate:.2f} {_interval(imp, 2)}"
-        lines.append(f"| {r.setting} | {r.a} | {r.b} | {ma} | {mb} | {c.variance_test}+{c.test} | {c.p_value:.3g} |"
-                     f" {r.p_holm:.3g} | {gs} | {'yes' if c.significant else 'no'} | {p_imp} | {r.by_interval} |")
+        test = DIVERGED if c.p_value is None else f"{c.variance_test}+{c.test}"
+        lines.append(f"| {r.setting} | {r.a} | {r.b} | {ma} | {mb} | {test} | {_p(c.p_value)} | {_p(r.p_holm)} |"
+                     f" {gs} | {'yes' if c.significant else 'no'} | {p_imp} | {r.by_interval} |")
+    tested = [r for r in rows if r.by_test != NO_TEST]
     differ = [f"{r.setting} ({r.a} vs {r.b}: t-test {r.by_test}, interval {r.by_interval})"
-              for r in rows if r.by_test != r.by_interval]
-    lines += ["", f"Holm's adjustment is over the {len(rows)} tests of this table. Read with intervals (A or B "
-              f"better where the {LEVEL:.0%} bootstrap interval of P(A > B) excludes ½), the verdict agrees with "
-              f"the t-test's (p < {alpha}) at {len(rows) - len(differ)} of {len(rows)} comparisons"
+              for r in tested if r.by_test != r.by_interval]
+    untested = (f" ({len(rows) - len(tested)} comparisons have no t-test: a sample with a diverged run)"
+                if len(tested) < len(rows) else "")
+    lines += ["", f"Holm's adjustment is over the {len(tested)} tests of this table{untested}. Read with intervals "
+              f"(A or B better where the {LEVEL:.0%} bootstrap interval of P(A > B) excludes ½, a diverged run "
+              f"below every finite one), the verdict agrees with the t-test's (p < {alpha}) at "
+              f"{len(tested) - len(differ)} of {len(tested)} comparisons"
               + (f"; they differ at {'; '.join(differ)}." if differ else ".")]
     return "\n".join(lines)
 
 
+def _p(x: float | None) -> str:
+    return "-" if x is None else f"{x:.3g}"
+
+
+NO_TEST = "no test"  # the reading of a comparison whose t-test is not defined (a diverged run)
+
+
 def t_test_reading(c: stats.Comparison) -> str:
-    """Which is better by the thesis' test: "A", "B" or "same"."""
+    """Which is better by the thesis' test: "A", "B", "same", or ``NO_TEST``."""
+    if c.p_value is None:
+        return NO_TEST
     if not c.significant or c.mean_a is None or c.mean_b is None:
         return "same"
     return "A" if c.mean_a > c.mean_b else "B"
@@ -419,15 +437,14 @@ def compute_summary(sweeps: dict[str, SweepData]) -> str:
 
 
 def diverged_note(data: SweepData) -> list[str]:
-    """A warning paragraph where runs diverged (a non-finite total return, stored as none)."""
-    bad = [t for t in data.trials if t["status"] == "done" and (t["total_return"] is None
-                                                                 or not math.isfinite(t["total_return"]))]
+    """A paragraph where runs diverged (a non-finite total return, stored as none)."""
+    bad = [c for c in data.configs if c.get("diverged")]
     if not bad:
         return []
-    configs = len({t["config_id"] for t in bad})
-    return [f"**{len(bad)} runs of {configs} configurations diverged** (their total return is not a number): those "
-            f"configurations' means and intervals read `{DIVERGED}`, they are never taken for the best, and the "
-            "tests and probabilities of improvement that involve them are not meaningful yet.", ""]
+    return [f"**{sum(c['diverged'] for c in bad)} runs of {len(bad)} configurations diverged** (their total return "
+            f"is not a number): those configurations read `{DIVERGED} (k of n)` where a mean or an interval would "
+            "be, they are never taken for the best, they have no t-test, and the probabilities of improvement "
+            "and performance profiles rank a diverged run below every finite one.", ""]
 
 
 def write_report(sweeps: dict[str, SweepData], out: Path, header: str, comparisons: Comparisons) -> Path:

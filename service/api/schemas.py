@@ -93,13 +93,18 @@ class IntervalOut(BaseModel):
     high: float | None
 
 
+DIVERGED = ("a run whose learning diverged has a non-finite total return (null in a trial): a mean, a "
+            "t-test or an interval of a sample with one is null, and orderings rank it below every finite run")
+
+
 class ConfigSummary(BaseModel):
     config_id: int
     params: dict[str, Any]
     n: int
-    mean: float | None
+    mean: float | None = Field(description="null for no done trial, or a diverged run among them")
     sd: float | None
     se: float | None
+    diverged: int = Field(description=f"how many of the n runs diverged ({DIVERGED})")
     events_mean: float | None
     events_se: float | None
     ci: IntervalOut | None = Field(None, description="with ?ci=: the estimator's (?estimator=) value over the "
@@ -130,19 +135,21 @@ class SignificanceRow(BaseModel):
     normal_b: bool
     shapiro_p_a: float | None
     shapiro_p_b: float | None
-    variance_test: Literal["bartlett", "levene"]
-    variance_p: float
+    variance_test: Literal["bartlett", "levene", "none"]
+    variance_p: float | None
     equal_var: bool
-    test: Literal["student", "welch"]
-    p_value: float
+    test: Literal["student", "welch", "diverged"] = Field(description=f"'diverged': no test ({DIVERGED})")
+    p_value: float | None
     significant: bool
-    p_holm: float = Field(description="p_value adjusted by Holm's step-down method over the rows of this table")
+    p_holm: float | None = Field(description="p_value adjusted by Holm's step-down method over the rows of this "
+                                 "table whose test is defined")
     significant_holm: bool = Field(description="p_holm < alpha")
-    p_bh: float = Field(description="p_value adjusted by Benjamini and Hochberg's method (the false discovery "
-                        "rate) over the rows of this table")
+    p_bh: float | None = Field(description="p_value adjusted by Benjamini and Hochberg's method (the false "
+                               "discovery rate) over the rows of this table whose test is defined")
     significant_bh: bool = Field(description="p_bh < alpha")
     p_improvement: float | None = Field(description="P(a run of a returns more than one of b), ties counted "
-                                        "half; null if either has no done trial")
+                                        "half, a diverged run below every finite one; null if either has no "
+                                        "done trial")
 
 
 class Significance(BaseModel):

@@ -6,6 +6,7 @@ Claims lock rows with ``FOR UPDATE SKIP LOCKED`` on PostgreSQL; on SQLite every
 transaction is ``BEGIN IMMEDIATE`` (``service.store.engine``), so one writer at a time.
 """
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from datetime import datetime, timedelta
@@ -181,12 +182,14 @@ _RECORD = (update(_TRIALS).where(_TRIALS.c.id == bindparam("trial_id"), _TRIALS.
 def record_results(*, session: Session, results: Sequence[tuple[int, TrialResult, str | None]]) -> int:
     """Store finished trials (id, result, node) in one statement executed for all of them (the
     ORM's per-row UPDATE was most of a dispatcher's time on tiny trials); a trial already done
-    is left as it is. How many were stored (a driver may count an executemany loosely: exact for one)."""
+    is left as it is; a diverged run's non-finite return is stored as none, alike in every database.
+    How many were stored (a driver may count an executemany loosely: exact for one)."""
     if not results:
         return 0
     now = utcnow()
-    rows = [{"trial_id": tid, "r_return": r.total_return, "r_events": r.events, "r_seconds": r.seconds,
-             "r_curve": np.asarray(r.curve, dtype="<f8").tobytes(), "r_at": now, "r_node": node}
+    rows = [{"trial_id": tid, "r_return": r.total_return if math.isfinite(r.total_return) else None,
+             "r_events": r.events, "r_seconds": r.seconds, "r_curve": np.asarray(r.curve, dtype="<f8").tobytes(),
+             "r_at": now, "r_node": node}
             for tid, r, node in results]
     return _changed(session.connection().execute(_RECORD, rows))
 

@@ -48,7 +48,7 @@ def summarize(samples: list[ConfigSamples]) -> list[dict[str, Any]]:
     for s in samples:
         r, e = stats.summarize(s.returns), stats.summarize(s.events)
         out.append({"config_id": s.config_id, "params": s.params, "n": r.n, "mean": r.mean, "sd": r.sd,
-                    "se": r.se, "events_mean": e.mean, "events_se": e.se})
+                    "se": r.se, "diverged": r.diverged, "events_mean": e.mean, "events_se": e.se})
     return out
 
 
@@ -71,8 +71,8 @@ def _adjusted(rows: list[dict[str, Any]], alpha: float) -> list[dict[str, Any]]:
     Benjamini–Hochberg's."""
     p = [r["p_value"] for r in rows]
     for row, holm, bh in zip(rows, stats.holm(p), stats.benjamini_hochberg(p), strict=True):
-        row["p_holm"], row["significant_holm"] = holm, holm < alpha
-        row["p_bh"], row["significant_bh"] = bh, bh < alpha
+        row["p_holm"], row["significant_holm"] = holm, holm is not None and holm < alpha
+        row["p_bh"], row["significant_bh"] = bh, bh is not None and bh < alpha
     return rows
 
 
@@ -80,13 +80,13 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
                  top: int | None = None, max_configs: int | None = None) -> list[dict[str, Any]]:
     """Every pair of the sweep's configurations, compared as thesis §4.2.2: of all of them (at
     most ``max_configs``: the table grows with the square of their number), of ``configs``
-    among them (grid order), or of the ``top`` by mean (best first; unrun ones never)."""
+    among them (grid order), or of the ``top`` by mean (best first; unrun or diverged ones never)."""
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     if configs is not None:
         samples = chosen_samples(samples, configs, sweep_id)
     elif top is not None:
-        ran = [s for s in samples if len(s.returns)]
-        samples = sorted(ran, key=lambda s: -float(np.mean(s.returns)))[:top]
+        means = [(s, m) for s in samples if (m := stats.summarize(s.returns).mean) is not None]
+        samples = [s for s, _ in sorted(means, key=lambda sm: -sm[1])[:top]]
     elif max_configs is not None and len(samples) > max_configs:
         pairs = len(samples) * (len(samples) - 1) // 2
         raise Unprocessable(

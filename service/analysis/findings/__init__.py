@@ -22,9 +22,7 @@ BLOCKS: dict[str, Block] = {
     "fig-4.17": figure_block(FIG_4_17),
     **cartpole.BLOCKS,
     **mountaincar.BLOCKS,
-    # pendulum's is held back: some of its trials diverge (a NaN total return), and what a diverged
-    # run counts as in a mean or a t-test is not decided yet
-    **{k: v for k, v in beyond.BLOCKS.items() if k != "next-pendulum"},
+    **beyond.BLOCKS,
 }
 
 

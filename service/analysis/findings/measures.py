@@ -122,8 +122,9 @@ def _power(text: str) -> str:
     return f"{mantissa}e{int(exponent)}"
 
 
-def p(x: float) -> str:
-    return _power(f"{x:.2g}")
+def p(x: float | None) -> str:
+    """A p-value; "no test" where it is not defined (a diverged run)."""
+    return "no test" if x is None else _power(f"{x:.2g}")
 
 
 def value(v: Any) -> str:

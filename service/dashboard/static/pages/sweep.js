@@ -152,7 +152,9 @@ class SweepView {
         h("td", { class: "num" }, c.config_id),
         this.names.map((n) => h("td", { class: "num" }, String(c.params[n]))),
         h("td", { class: "num" }, c.n),
-        h("td", { class: "num mean", dataset: { mean: c.mean ?? "", se: c.se ?? "" } }, meanSe(c.mean, c.se)),
+        h("td", { class: "num mean", dataset: { mean: c.mean ?? "", se: c.se ?? "" },
+               title: c.diverged ? "runs whose learning diverged (a return that is not a number)" : "" },
+          c.diverged ? `diverged (${c.diverged} of ${c.n})` : meanSe(c.mean, c.se)),
         ciCell(this.intervals.get(c.config_id), ciText),
         h("td", { class: "num" }, meanSe(c.events_mean, c.events_se)),
         h("td", {}, h("input", { type: "checkbox", checked: chosen.has(c.config_id), "aria-label": "show its curve",
@@ -256,7 +258,7 @@ class SweepView {
   }
 
   async loadSignificance() {
-    const ranked = [...this.results].filter((c) => c.n > 0).sort((a, b) => b.mean - a.mean);
+    const ranked = [...this.results].filter((c) => c.mean !== null).sort((a, b) => b.mean - a.mean);
     const ids = ranked.slice(0, MATRIX).map((c) => c.config_id);
     const controls = h("div", { class: "row" },
       h("label", {}, "alpha: ", h("select", { id: "alpha", onchange: (e) => { this.alpha = Number(e.target.value);
@@ -267,7 +269,7 @@ class SweepView {
         " Holm-adjusted (over the pairs shown)"));
     fill(this.el.sigControls, controls);
     if (ids.length < 2) {
-      fill(this.el.sigNote, "Needs two configurations with finished trials.");
+      fill(this.el.sigNote, "Needs two configurations with a mean (finished trials, none diverged).");
       return;
     }
     fill(this.el.sigNote, ranked.length > MATRIX ? `The ${MATRIX} best of ${ranked.length} configurations, best first.`
