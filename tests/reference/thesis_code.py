@@ -391,7 +391,7 @@ CATV_SWITCHES = {
     "shared_exploration": "the exploration stream is seeded 0 for every trial (else from the trial's seed)",
     "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample "
                       "(else every trace decays, only the chosen adds, every learner steps)",
-    "unconfined_types": "mountain car: an untruncated sample is not clipped to its type's half",
+    "unconfined_types": "an untruncated sample is not clipped to its type's interval",
     "no_average_reward": "cart pole: the TD error has no average reward",
     "shared_decay": "cart pole: the critics decay with lambda_theta",
     "shared_range": "cart pole: both types act on [-1, 1] (else forward [0, 1], backward [-1, 0])",
@@ -552,11 +552,13 @@ class CodeDoubleAc:
         return self.actors[self.chosen].act(rng, x)
 
 
-def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[float, int]:
+def code_trial(env: str, agent: str, p: dict, steps: int, seed: int,
+               record: list[tuple[int, float]] | None = None) -> tuple[float, int]:
     """A continuing run as the code's framework runs it: the simulator is built (one reset) and
     reset again; at a failure or goal it is reset *before* the agent's update, which sees the new
     state with terminal set. Returns (total return, failures or goals). ``agent_rng`` samples the
-    actions, ``init_rng`` the resets, both mt19937 seeded with the seed."""
+    actions, ``init_rng`` the resets, both mt19937 seeded with the seed; ``record`` gets each step's
+    (type, action sent)."""
     problem = PROBLEMS[env]
     agent_rng, init_rng = Mt19937(seed), Mt19937(seed)
     sim = problem.make(p)
@@ -567,6 +569,8 @@ def code_trial(env: str, agent: str, p: dict, steps: int, seed: int) -> tuple[fl
     action = learner.initialize(agent_rng, sim.state)
     total, events = 0.0, 0
     for _ in range(steps):
+        if record is not None:
+            record.append((getattr(learner, "chosen", 0), action))
         terminal = sim.step(action)
         reward = problem.reward(terminal)
         total += reward

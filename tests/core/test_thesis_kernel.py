@@ -1,0 +1,72 @@
+"""The compiled thesis-code agents (core.thesis_code) against their plain reference
+(tests/reference/thesis_code.py), step for step: the type chosen exactly, the action sent to 1e-9
+(the kernel inverts the normal CDF by its own ndtri, the reference by SciPy's erfcinv: the last
+bits differ), the totals and events exactly — with every switch as the code has it, and with each
+switch turned off alone."""
+
+import numpy as np
+import pytest
+
+from core.thesis_code import SWITCHES, code_trial
+from core.thesis_code.mt19937 import draw, fraction, mt19937, uniform
+from core.thesis_code.tiles import CODERS, active, code_tiles
+from tests.reference import thesis_code as ref
+
+MC = dict(alpha_w=0.01, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.75, alpha_r=0.0005, epsilon=0.1,
+          truncated=False, alpha_w_hat=0.01, alpha_theta_hat=0.1)
+CP = dict(alpha_w=0.01, alpha_theta=0.01, lambda_w=0.9375, lambda_theta=0.75, alpha_r=0.05, epsilon=0.1,
+          truncated=False, alpha_w_hat=0.01, alpha_theta_hat=0.1)
+STEPS = {"cartpole": 60, "mountaincar": 100}  # the reference's cart pole is slow (641 tilings)
+ONLY_CARTPOLE = {"tenfold_action", "shared_decay", "no_average_reward", "shared_range", "off_center_mean"}
+
+
+def same_run(env: str, agent: str, p: dict, seed: int = 3) -> tuple[float, int]:
+    steps = STEPS[env]
+    total, events, curve, record = code_trial(env, agent, p, steps, seed, curve_points=10, record=True)
+    want: list[tuple[int, float]] = []
+    assert (total, events) == ref.code_trial(env, agent, dict(p), steps, seed, want)
+    np.testing.assert_array_equal(record[:, 0], [t for t, _ in want])
+    np.testing.assert_allclose(record[:, 1], [a for _, a in want], rtol=1e-9, atol=1e-12)
+    return total, events
+
+
+CASES = [(env, agent, {}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
+CASES += [(env, agent, {"truncated": True}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
+CASES += [(env, agent, {name: False}) for agent, names in SWITCHES.items() for name in names
+          for env in (("cartpole",) if name in ONLY_CARTPOLE else ("cartpole", "mountaincar"))]
+
+
+@pytest.mark.parametrize(("env", "agent", "extra"), CASES,
+                         ids=[f"{e}-{a}-{'-'.join(f'{k}={v}' for k, v in x.items()) or 'code'}" for e, a, x in CASES])
+def test_the_kernel_equals_the_reference(env, agent, extra):
+    p = {**(CP if env == "cartpole" else MC), **extra}
+    total, events = same_run(env, agent, p)
+    assert events > 0 or env == "mountaincar"  # cart pole fails within these steps: the reset path ran
+
+
+def test_the_switches_are_the_references():
+    assert SWITCHES == {"thesis_ac": ref.AC_SWITCHES, "thesis_catv": ref.CATV_SWITCHES,
+                        "thesis_double_ac": ref.DAC_SWITCHES}
+
+
+def test_the_streams_are_std_mt19937s():
+    for seed in (0, 1, 5, 2**31 + 7):
+        ours, theirs = mt19937(seed), ref.Mt19937(seed)
+        assert [int(draw(ours)) for _ in range(1500)] == [theirs.draw() for _ in range(1500)]
+        assert [fraction(ours) for _ in range(50)] == [theirs.fraction() for _ in range(50)]
+        assert [uniform(ours, -0.3, 0.9) for _ in range(50)] == [theirs.uniform(-0.3, 0.9) for _ in range(50)]
+
+
+@pytest.mark.parametrize("key", list(CODERS), ids=lambda k: "-".join(k))
+def test_the_tile_coders_are_the_references(key):
+    coder = {("cartpole", "single"): ref.CARTPOLE_SINGLE, ("cartpole", "multi"): ref.CARTPOLE_MULTI,
+             ("mountaincar", "single"): ref.MOUNTAINCAR_SINGLE, ("mountaincar", "multi"): ref.MOUNTAINCAR_MULTI}[key]
+    tiles = code_tiles(CODERS[key])
+    assert tiles.total == coder.total() and tiles.weights.tolist() == coder.weights()
+    rng = np.random.default_rng(0)
+    out = np.zeros(len(tiles.base), dtype=np.int64)
+    span = np.array([d.width * d.tiles for d in CODERS[key]])
+    for _ in range(200):
+        state = rng.normal(0, 0.7, len(span)) * span  # beyond the clip now and then
+        active(tiles, state, out)
+        assert out.tolist() == coder.active(tuple(state))
