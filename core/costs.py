@@ -19,7 +19,11 @@ from dataclasses import dataclass, field
 PRIOR_PER_STEP = {("cartpole", "ac"): 1.6e-6, ("cartpole", "catv"): 3.5e-6, ("cartpole", "double_ac"): 4.6e-6,
                   ("mountaincar", "ac"): 1.4e-6, ("mountaincar", "catv"): 1.8e-6, ("mountaincar", "double_ac"): 2.2e-6,
                   ("pendulum", "ac"): 3e-6, ("pendulum", "catv"): 4e-6, ("pendulum", "double_ac"): 6e-6,
-                  ("acrobot", "ac"): 6e-6, ("acrobot", "catv"): 8e-6, ("acrobot", "double_ac"): 12e-6}
+                  ("acrobot", "ac"): 6e-6, ("acrobot", "catv"): 8e-6, ("acrobot", "double_ac"): 12e-6,
+                  # the thesis code's agents, one run of each at its defaults (2026-12-16): dense loops
+                  ("cartpole", "thesis_ac"): 30e-6, ("cartpole", "thesis_catv"): 93e-6,
+                  ("cartpole", "thesis_double_ac"): 800e-6, ("mountaincar", "thesis_ac"): 15e-6,
+                  ("mountaincar", "thesis_catv"): 39e-6, ("mountaincar", "thesis_double_ac"): 129e-6}
 UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
 PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (about 0.5 ms on cart pole, rounded up)
 WEIGHT = 0.2  # of the newest trial in the running means

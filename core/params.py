@@ -25,8 +25,18 @@ from core.checks import (
 )
 from core.envs import ENVIRONMENTS, environment
 from core.errors import ParameterError
+from core.thesis_code import AGENTS as THESIS_AGENTS
+from core.thesis_code import ENVS as THESIS_ENVS
+from core.thesis_code import parameters as thesis_parameters
 
-ALGORITHMS = ("ac", "double_ac", "catv")
+CORRECT = ("ac", "double_ac", "catv")
+THESIS = tuple(THESIS_AGENTS)  # the thesis' own code, bugs and all, on its own environments (design §13)
+ALGORITHMS = CORRECT + THESIS
+
+
+def algorithms_of(env: str) -> tuple[str, ...]:
+    """The algorithms that run on an environment."""
+    return ALGORITHMS if env in THESIS_ENVS else CORRECT
 
 # The largest weight table a trial may allocate (float64 entries, all learners):
 # a guard against grids that would exhaust a worker's memory.
@@ -76,6 +86,8 @@ _TILES_COMMON = [
 def parameter_table(env: str, algorithm: str) -> dict[str, Param]:
     """Every parameter that applies to this environment and algorithm, by name."""
     check_env_algorithm(env, algorithm)
+    if algorithm in THESIS:
+        return {p.name: p for p in thesis_parameters(algorithm, env)}
     params = list(_AGENT if algorithm != "ac" else [_SINGLE_LEVEL if p.name == "n_types" else p for p in _AGENT])
     if algorithm == "double_ac":
         params += _DOUBLE_AC
@@ -88,7 +100,7 @@ def parameter_table(env: str, algorithm: str) -> dict[str, Param]:
 
 def all_parameter_names() -> set[str]:
     """Every name of the namespace, whatever the environment or algorithm."""
-    return {name for env in ENVIRONMENTS for alg in ALGORITHMS for name in parameter_table(env, alg)}
+    return {name for env in ENVIRONMENTS for alg in algorithms_of(env) for name in parameter_table(env, alg)}
 
 
 def check_env_algorithm(env: str, algorithm: str) -> None:
@@ -97,6 +109,9 @@ def check_env_algorithm(env: str, algorithm: str) -> None:
         raise ParameterError(
             "algorithm", f"unknown algorithm {algorithm!r}; known: {', '.join(ALGORITHMS)}"
         )
+    if algorithm not in algorithms_of(env):
+        raise ParameterError("algorithm", f"{algorithm!r} runs the thesis code's own environments only: "
+                             f"{', '.join(THESIS_ENVS)}, not {env!r}")
 
 
 def _coerce(p: Param, value: Any) -> Any:
@@ -140,7 +155,8 @@ def resolve_params(env: str, algorithm: str, params: Mapping[str, Any] | None = 
         if problem:
             raise ParameterError(name, problem)
         resolved[name] = value
-    _check_relations(env, algorithm, resolved, table)
+    if algorithm not in THESIS:
+        _check_relations(env, algorithm, resolved, table)
     return dict(sorted(resolved.items()))
 
 

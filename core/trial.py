@@ -10,8 +10,9 @@ import numpy as np
 from core.agents import Agent, run_agent
 from core.envs import environment
 from core.errors import ParameterError
-from core.params import resolve_params
+from core.params import THESIS, resolve_params
 from core.policy import initial_sigma_preference
+from core.thesis_code import code_trial
 from core.tiles import TileCoder, make_tile_coder
 from core.traces import Group, History, make_group, make_history, trace_length
 
@@ -107,6 +108,8 @@ def run_trial_recorded(
     if (isinstance(curve_points, bool) or not isinstance(curve_points, int)
             or not 1 <= curve_points <= min(steps, MAX_CURVE_POINTS)):
         raise ParameterError("curve_points", f"must be an integer from 1 to min(steps, {MAX_CURVE_POINTS})")
+    if algorithm in THESIS:
+        return _thesis_trial(env, algorithm, r, steps, seed, curve_points, record)
     coder = make_tile_coder(env, r)
     history, critics, actors = build_learners(algorithm, r, coder)
     agent_rng, env_rng = trial_streams(seed)
@@ -116,3 +119,12 @@ def run_trial_recorded(
                                      history, critics, actors, steps, curve_points, agent_rng, env_rng, actions)
     seconds = time.perf_counter() - start
     return TrialResult(float(total), int(events), curve, steps, seconds), actions
+
+
+def _thesis_trial(env: str, algorithm: str, r: Mapping[str, Any], steps: int, seed: int, curve_points: int,
+                  record: bool) -> tuple[TrialResult, np.ndarray]:
+    """A trial of the thesis code's own agents (``core.thesis_code``): its streams are
+    std::mt19937(seed), as the code's were."""
+    start = time.perf_counter()
+    total, events, curve, actions = code_trial(env, algorithm, r, steps, seed, curve_points, record)
+    return TrialResult(total, events, curve, steps, time.perf_counter() - start), actions

@@ -15,7 +15,7 @@ from typing import Annotated, Any
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, Strict, WithJsonSchema
 
 from core.envs import ENVIRONMENTS
-from core.params import ALGORITHMS, ParameterError, check_env_algorithm, parameter_table, resolve_params
+from core.params import ALGORITHMS, ParameterError, algorithms_of, check_env_algorithm, parameter_table, resolve_params
 from core.trial import MAX_CURVE_POINTS, MAX_STEPS, RESULTS_VERSION
 from service.errors import SpecError
 
@@ -69,7 +69,7 @@ def _parameter_variants(schema: dict[str, Any]) -> None:
     ``params`` and ``grid`` may name and which values each takes (from ``core.params``)."""
     variants = []
     for env in ENVIRONMENTS:
-        for algorithm in ALGORITHMS:
+        for algorithm in algorithms_of(env):
             table = {name: p.json_schema() for name, p in parameter_table(env, algorithm).items()}
             axes = {name: {"type": "array", "items": s, "minItems": 1, "uniqueItems": True}
                     for name, s in table.items()}

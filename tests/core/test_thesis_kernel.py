@@ -70,3 +70,21 @@ def test_the_tile_coders_are_the_references(key):
         state = rng.normal(0, 0.7, len(span)) * span  # beyond the clip now and then
         active(tiles, state, out)
         assert out.tolist() == coder.active(tuple(state))
+
+
+def test_run_trial_runs_the_thesis_agents_with_their_parameters_checked():
+    from core import ParameterError, run_trial
+    from core.params import resolve_params
+
+    r = resolve_params("cartpole", "thesis_catv", {"alpha_w": 0.01, "greedy_nan": False})
+    result = run_trial("cartpole", "thesis_catv", {"alpha_w": 0.01, "greedy_nan": False}, 300, 4, 3)
+    total, events, curve, _ = code_trial("cartpole", "thesis_catv", r, 300, 4, 3)
+    assert (result.total_return, result.events, result.steps) == (total, events, 300) and events > 0
+    np.testing.assert_array_equal(result.curve, curve)
+    assert r["shared_exploration"] is True and "fixed_start" not in r  # the switches default to the code's
+    with pytest.raises(ParameterError, match="own environments only"):
+        run_trial("pendulum", "thesis_ac", {}, 10, 0)
+    with pytest.raises(ParameterError, match="epsilon: does not apply"):
+        run_trial("cartpole", "thesis_ac", {"epsilon": 0.1}, 10, 0)
+    with pytest.raises(ParameterError, match="greedy_nan: must be true or false"):
+        run_trial("mountaincar", "thesis_catv", {"greedy_nan": 1}, 10, 0)

@@ -4,7 +4,7 @@ from fastapi import APIRouter
 
 from core.checks import JSON_TYPES, Choice, Param, Range
 from core.envs import ENVIRONMENTS
-from core.params import ALGORITHMS, parameter_table
+from core.params import algorithms_of, parameter_table
 from service.api.deps import ReadAuth
 from service.api.errors import error_responses
 from service.api.schemas import EnvironmentOut, Environments, ParameterOut, TileVariableOut
@@ -31,5 +31,5 @@ async def list_envs() -> Environments:
                                   for v in e.variables],
                        offsets=e.offsets,
                        algorithms={a: [parameter_out(p) for p in parameter_table(e.name, a).values()]
-                                   for a in ALGORITHMS})
+                                   for a in algorithms_of(e.name)})
         for e in ENVIRONMENTS.values()])
