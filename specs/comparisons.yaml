@@ -54,6 +54,12 @@ comparisons:
   - title: "Mountain car, double actor-critic: one critic for both levels vs the type level's own critic"
     sweeps: [mc-double-ac-shared-critic, mc-double-ac]
     settings: [alpha_w, alpha_theta]
+  - title: "Pendulum, CATV clipped: SARSA over types vs the greedy target"
+    sweeps: [pd-catv-clipped-chosen, pd-catv-clipped]
+    settings: [alpha_w, alpha_theta]
+  - title: "Pendulum, CATV clipped with SARSA over types vs single-level"
+    sweeps: [pd-catv-clipped-chosen, pd-single]
+    settings: [alpha_w, alpha_theta]
 curves:
   - {name: cp-multilevel-vs-single, sweeps: [cp-low-step-clipped, cp-single]}
   - {name: cp-stable-multilevel-vs-single, sweeps: [cp-low-step-stable-type-critic, cp-single]}
@@ -61,4 +67,5 @@ curves:
   - {name: mc-thesis-greedy-vs-single, sweeps: [mc-epsilon-thesis-greedy, mc-single]}
   - {name: mc-fixed-start-multilevel-vs-single, sweeps: [mc-low-step-clipped-fixed-start, mc-single-fixed-start]}
   - {name: pd-multilevel-vs-single, sweeps: [pd-catv-clipped, pd-single]}
+  - {name: pd-sarsa-over-types-vs-single, sweeps: [pd-catv-clipped-chosen, pd-single]}
   - {name: acro-multilevel-vs-single, sweeps: [acro-catv-clipped, acro-single]}

@@ -5,6 +5,7 @@ adjustment over the comparison's 17 tests) and by the interval of P(A > B)."""
 
 from service.analysis.findings.measures import Measured, g, num, p, table
 from service.analysis.findings.source import Block, Compared, Load, compared, count
+from service.analysis.report import NO_TEST
 
 FOLDER = "next"
 
@@ -35,9 +36,20 @@ def versus(pairs: list[tuple[str, str, str]], goals: bool = False, digits: int =
     def block(load: Load) -> str:
         data = load(FOLDER, sorted({k for _, a, b in pairs for k in (a, b)}))
         measured = {k: (Measured.goals(d) if goals else Measured(d)) for k, d in data.items()}
-        rows = [_row(compared(title, data[a], data[b]), measured[a], measured[b], digits) for title, a, b in pairs]
-        return table(HEADER, rows)
+        comparisons = [compared(title, data[a], data[b]) for title, a, b in pairs]
+        rows = [_row(c, measured[c.a], measured[c.b], digits) for c in comparisons]
+        return "\n".join([table(HEADER, rows), *_untested(comparisons)])
     return block
+
+
+def _untested(comparisons: list[Compared]) -> list[str]:
+    """A line on the settings that have no t-test (a diverged run), where there are any."""
+    counts = [(c, count(c.settings, "by_test", NO_TEST)) for c in comparisons]
+    said = [f"{n} of {len(c.settings)} ({c.a} vs {c.b})" for c, n in counts if n]
+    if not said:
+        return []
+    return ["", f"Settings with no t-test, where a run diverged: {'; '.join(said)}; the interval of P(A > B) "
+            "reads them, a diverged run ranked below every finite one."]
 
 
 def _against_single(problem: str, prefix: str) -> list[tuple[str, str, str]]:
@@ -47,7 +59,9 @@ def _against_single(problem: str, prefix: str) -> list[tuple[str, str, str]]:
 
 
 BLOCKS: dict[str, Block] = {
-    "next-pendulum": versus(_against_single("Pendulum", "pd")),
+    "next-pendulum": versus([*_against_single("Pendulum", "pd"),
+                             ("Pendulum, CATV clipped with SARSA over types", "pd-catv-clipped-chosen", "pd-single"),
+                             ("Pendulum, SARSA over types", "pd-catv-clipped-chosen", "pd-catv-clipped")]),
     "next-acrobot": versus(_against_single("Acrobot", "acro"), goals=True),
     "next-choosers-cartpole": versus([
         ("Cart pole, one critic for both levels", "cp-low-step-shared-critic", "cp-low-step-clipped"),
