@@ -74,7 +74,27 @@ def test_every_comparison_names_shipped_sweeps():
     assert comparisons.tables and comparisons.curves
     for title, keys, settings in comparisons.tables:
         assert set(keys) <= shipped, title
-        for key in keys:  # the settings compared are swept by every sweep of the comparison
-            assert set(settings) <= set(json.loads((next(SPECS.parent.glob(f"*/{key}.json"))).read_text())["grid"])
+        for key in keys:  # the settings compared are swept by every sweep of the comparison (the thesis-code
+            # sweeps share the thesis' ids; their double actor-critic's step sizes are named as the code used them)
+            path = next(p for p in sorted(SPECS.parent.glob(f"*/{key}.json")) if p.parent.name != "thesis-code")
+            assert set(settings) <= set(json.loads(path.read_text())["grid"])
     for name, keys in comparisons.curves:
         assert set(keys) <= shipped and len(keys) == 2, name
+
+
+# the thesis' label of a double actor-critic step size -> what the flag it was passed as drives in the
+# code (docs/design.md §13: the thesis' DAC labels are swapped)
+CODE_NAMES = {"alpha_theta": "alpha_w_hat", "alpha_w": "alpha_theta_hat", "alpha_theta_hat": "alpha_theta",
+              "alpha_w_hat": "alpha_w"}
+
+
+@pytest.mark.parametrize("sweep_id", sorted(set(EXPECTED) - {"mc-double-ac"}))
+def test_a_thesis_code_sweep_is_its_thesis_sweep_run_by_the_codes_agent(sweep_id):
+    thesis = json.loads((SPECS / f"{sweep_id}.json").read_text())
+    code = SweepSpec(**json.loads((SPECS.parent / "thesis-code" / f"{sweep_id}.json").read_text()))
+    assert code.algorithm == f"thesis_{thesis['algorithm']}" and code.name.startswith(f"{sweep_id}: ")
+    names = CODE_NAMES if thesis["algorithm"] == "double_ac" else {}
+    assert code.params == {names.get(k, k): v for k, v in thesis["params"].items()}
+    assert code.grid == {names.get(k, k): v for k, v in thesis["grid"].items()}
+    assert (code.env, code.steps, code.seeds) == (thesis["env"], thesis["steps"], thesis["seeds"])
+    assert len(expand(code, max_trials=10_000)[0]) == EXPECTED[sweep_id][2]
