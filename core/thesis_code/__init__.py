@@ -77,6 +77,14 @@ def parameters(agent: str, env: str) -> list[Param]:
                   for name, doc in SWITCHES[agent].items()]
 
 
+# what a step size the thesis names drove in the code, where the two differ: the thesis' double
+# actor-critic labels are swapped (its low-level step sizes were the flags that drive the type level)
+THESIS_LABELS: dict[str, dict[str, str]] = {
+    "thesis_double_ac": {"alpha_theta": "alpha_w_hat", "alpha_w": "alpha_theta_hat", "alpha_theta_hat": "alpha_theta",
+                         "alpha_w_hat": "alpha_w"},
+}
+
+
 @cache
 def tiles_of(env: str, which: str) -> CodeTiles:
     """The code's tile coder of ``env``: "single" (its single-level agent's) or "multi"."""

@@ -23,6 +23,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from core import stats  # noqa: E402
+from core.thesis_code import THESIS_LABELS  # noqa: E402
 
 
 class Source(Protocol):
@@ -276,12 +277,14 @@ class Sample:
 
 def setting_pairs(parts: list[SweepData], keys: Sequence[str]) -> list[tuple[str, int, int, Sample, Sample]]:
     """For each setting of ``keys`` that every sweep has, every pair of the sweeps (by index),
-    then the best configuration of each against the best of each other (thesis figs. 4.9, 4.17)."""
+    then the best configuration of each against the best of each other (thesis figs. 4.9, 4.17).
+    ``keys`` are the thesis' names: a thesis-code agent's are what they drove in its code."""
     samples = []
     for d in parts:
         by_id = returns_by_config(d)
-        samples.append({tuple(c["params"][k] for k in keys): Sample(c["config_id"], by_id.get(c["config_id"], []))
-                        for c in d.configs})
+        names = THESIS_LABELS.get(d.spec["algorithm"], {})
+        samples.append({tuple(c["params"][names.get(k, k)] for k in keys):
+                        Sample(c["config_id"], by_id.get(c["config_id"], [])) for c in d.configs})
     settings = [s for s in samples[0] if all(s in other for other in samples[1:])]
     pairs = [(i, j) for i in range(len(parts)) for j in range(i + 1, len(parts))]
     rows = [(", ".join(f"{k}={_value(v)}" for k, v in zip(keys, s, strict=True)), i, j, samples[i][s], samples[j][s])

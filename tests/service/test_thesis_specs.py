@@ -83,9 +83,15 @@ def test_every_comparison_names_shipped_sweeps():
 
 
 # the thesis' label of a double actor-critic step size -> what the flag it was passed as drives in the
-# code (docs/design.md §13: the thesis' DAC labels are swapped)
+# code (docs/design.md §13: the thesis' DAC labels are swapped), checked here against THESIS-CODE.md §5
 CODE_NAMES = {"alpha_theta": "alpha_w_hat", "alpha_w": "alpha_theta_hat", "alpha_theta_hat": "alpha_theta",
               "alpha_w_hat": "alpha_w"}
+
+
+def test_the_reports_read_the_thesis_labels_as_the_code_took_them():
+    from core.thesis_code import THESIS_LABELS
+
+    assert THESIS_LABELS == {"thesis_double_ac": CODE_NAMES}
 
 
 @pytest.mark.parametrize("sweep_id", sorted(set(EXPECTED) - {"mc-double-ac"}))
