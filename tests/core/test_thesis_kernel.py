@@ -32,8 +32,10 @@ def same_run(env: str, agent: str, p: dict, seed: int = 3) -> tuple[float, int]:
 
 CASES = [(env, agent, {}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
 CASES += [(env, agent, {"truncated": True}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
-CASES += [(env, agent, {name: False}) for agent, names in SWITCHES.items() for name in names
-          for env in (("cartpole",) if name in ONLY_CARTPOLE else ("cartpole", "mountaincar"))]
+# each switch off alone on one problem: cart pole's own on cart pole, the rest on mountain car (its
+# reference is the quicker; the code paths a switch takes are the same on both)
+CASES += [("cartpole" if name in ONLY_CARTPOLE else "mountaincar", agent, {name: False})
+          for agent, names in SWITCHES.items() for name in names]
 
 
 @pytest.mark.parametrize(("env", "agent", "extra"), CASES,
