@@ -24,6 +24,8 @@ ENVS = {"cartpole": CARTPOLE, "mountaincar": MOUNTAINCAR}
 
 SWITCHES: dict[str, dict[str, str]] = {
     "thesis_ac": {
+        "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
+                               "state's value)",
         "tenfold_action": "cart pole: the action sent is 10 a (then clipped to a force of +-1 N)",
         "shared_decay": "cart pole: the critic decays with lambda_theta",
         "single_level_tiles": "its own tile coder (cart pole 8 tiles x 8 offsets, mountain car 10 offsets), not "
@@ -31,6 +33,8 @@ SWITCHES: dict[str, dict[str, str]] = {
         "absolute_sigma": "sigma in [1/64, 1/2] from 1/8 (else W/64, W/4, W/8 of its width W = 2)",
     },
     "thesis_catv": {
+        "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
+                               "state's value)",
         "greedy_nan": "the greedy type is always backward (the code compares NaNs)",
         "shared_exploration": "the exploration stream is seeded 0 for every trial (else from the trial's seed)",
         "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last "
@@ -43,6 +47,8 @@ SWITCHES: dict[str, dict[str, str]] = {
         "off_center_mean": "cart pole: the means start at +-0.5 (else mid-interval)",
     },
     "thesis_double_ac": {
+        "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
+                               "state's value)",
         "type_level_average": "the average reward moves with the type level's error (else the low level's)",
         "raw_low_reward": "the low level learns from the raw reward (else r - r_bar)",
         "best_type_bootstrap": "the low level bootstraps from the best type's value at s' (else the chosen type's)",
@@ -134,7 +140,8 @@ def build(env: str, agent: str, p: Mapping[str, Any],
         greedy_nan=kind == CATV and on["greedy_nan"],
         stale=kind == AC or on["stale_unchosen"], best_bootstrap=not dac or on["best_type_bootstrap"],
         eligibility_at_next=dac and on["eligibility_at_next"], raw_low_reward=dac and on["raw_low_reward"],
-        type_level_average=dac and on["type_level_average"], lam=float(p["lambda_theta"]),
+        type_level_average=dac and on["type_level_average"], terminal_zero=on["terminal_value_zero"],
+        lam=float(p["lambda_theta"]),
         lam_w=float(p["lambda_theta"] if dac and on["type_decay_theta"] else p["lambda_w"]),
         alpha_w_hat=float(p.get("alpha_w_hat", 0.0)), alpha_theta_hat=float(p.get("alpha_theta_hat", 0.0)))
     shared = kind == AC or on["shared_exploration"]

@@ -33,6 +33,7 @@ class Code(NamedTuple):
     eligibility_at_next: bool  # double_ac: the softmax's probabilities and eligibility at s'
     raw_low_reward: bool  # double_ac: the low level learns from the raw reward
     type_level_average: bool  # double_ac: the average reward moves with the type level's error
+    terminal_zero: bool  # at a failure or goal V(s') is 0 (else the reset state's value)
     lam: float  # double_ac: the type actor's trace decay
     lam_w: float  # double_ac: the type critic's
     alpha_w_hat: float
@@ -193,15 +194,16 @@ def run_code(code, tiles, cr, ac, tl, steps, curve_points, agent_rng, init_rng, 
             _reset(code.env, code.fixed_start, init_rng, state)
             events += 1
         active(tiles, state, x)
+        zero = terminal and code.terminal_zero  # what learning sees of the transition
         if code.kind == DOUBLE_AC:
-            delta_hat = _type_level_step(code, tl, chosen, x, reward, r_bar, terminal)
+            delta_hat = _type_level_step(code, tl, chosen, x, reward, r_bar, zero)
             low = reward if code.raw_low_reward else reward - r_bar
-            delta = low_level_step(cr, ac, chosen, x, low, terminal, code.stale, code.best_bootstrap, fw)
+            delta = low_level_step(cr, ac, chosen, x, low, zero, code.stale, code.best_bootstrap, fw)
             r_bar += code.alpha_r * (delta_hat if code.type_level_average else delta)
             tl.x[:] = x
         else:
             r = reward - r_bar if code.average_reward else reward
-            delta = low_level_step(cr, ac, chosen, x, r, terminal, code.stale, code.best_bootstrap, fw)
+            delta = low_level_step(cr, ac, chosen, x, r, zero, code.stale, code.best_bootstrap, fw)
             if code.average_reward:
                 r_bar += code.alpha_r * delta
         chosen = _choose(code, cr, tl, types, x, fw)

@@ -17,7 +17,10 @@ MC = dict(alpha_w=0.01, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.75, alp
 CP = dict(alpha_w=0.01, alpha_theta=0.01, lambda_w=0.9375, lambda_theta=0.75, alpha_r=0.05, epsilon=0.1,
           truncated=False, alpha_w_hat=0.01, alpha_theta_hat=0.1)
 STEPS = {"cartpole": 60, "mountaincar": 100}  # the reference's cart pole is slow (641 tilings)
-ONLY_CARTPOLE = {"tenfold_action", "shared_decay", "no_average_reward", "shared_range", "off_center_mean"}
+# switches whose path only cart pole takes, or takes within these steps (a failure: mountain car
+# reaches no goal in so few)
+ON_CARTPOLE = {"tenfold_action", "shared_decay", "no_average_reward", "shared_range", "off_center_mean",
+               "terminal_value_zero"}
 
 
 def same_run(env: str, agent: str, p: dict, seed: int = 3) -> tuple[float, int]:
@@ -34,7 +37,7 @@ CASES = [(env, agent, {}) for env in ("cartpole", "mountaincar") for agent in SW
 CASES += [(env, agent, {"truncated": True}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
 # each switch off alone on one problem: cart pole's own on cart pole, the rest on mountain car (its
 # reference is the quicker; the code paths a switch takes are the same on both)
-CASES += [("cartpole" if name in ONLY_CARTPOLE else "mountaincar", agent, {name: False})
+CASES += [("cartpole" if name in ON_CARTPOLE else "mountaincar", agent, {name: False})
           for agent, names in SWITCHES.items() for name in names]
 
 
@@ -44,6 +47,15 @@ def test_the_kernel_equals_the_reference(env, agent, extra):
     p = {**(CP if env == "cartpole" else MC), **extra}
     total, events = same_run(env, agent, p)
     assert events > 0 or env == "mountaincar"  # cart pole fails within these steps: the reset path ran
+
+
+@pytest.mark.parametrize("agent", list(SWITCHES))
+def test_bootstrapping_from_the_reset_state_changes_what_is_learnt(agent):
+    p = {**CP, "terminal_value_zero": False}
+    assert code_trial("cartpole", agent, p, 3000, 1)[3].size == 0
+    off = code_trial("cartpole", agent, p, 3000, 1, record=True)[3]
+    on = code_trial("cartpole", agent, CP, 3000, 1, record=True)[3]
+    assert not np.array_equal(off, on)
 
 
 def test_the_switches_are_the_references():

@@ -344,6 +344,8 @@ PROBLEMS = {"cartpole": CodeProblem("cartpole", CARTPOLE_SINGLE, CARTPOLE_MULTI)
 
 # the departures of the code's single-level agent from the text, each a switch (True: as the code)
 AC_SWITCHES = {
+    "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
+                           "state's value)",
     "tenfold_action": "cart pole: the action sent is 10 a (then clipped to a force of +-1 N)",
     "shared_decay": "cart pole: the critic decays with lambda_theta",
     "single_level_tiles": "its own tile coder (cart pole 8 tiles x 8 offsets, mountain car 10 offsets), not the "
@@ -379,7 +381,7 @@ class CodeAc:
 
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
-        delta = self.critic.evaluate(x, reward - self.r_bar, terminal)
+        delta = self.critic.evaluate(x, reward - self.r_bar, terminal and self.on["terminal_value_zero"])
         self.actor.learn(delta)
         self.r_bar += self.alpha_r * delta
         return self.scale * self.actor.act(rng, x)
@@ -387,6 +389,8 @@ class CodeAc:
 
 # the departures of the code's CATV from Algorithm 2 and the text, each a switch (True: as the code)
 CATV_SWITCHES = {
+    "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
+                           "state's value)",
     "greedy_nan": "the greedy type is always backward (the code compares NaNs)",
     "shared_exploration": "the exploration stream is seeded 0 for every trial (else from the trial's seed)",
     "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample "
@@ -458,7 +462,8 @@ class CodeCatv:
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
         r = reward - self.r_bar if self.average_reward else reward
-        delta = low_level_step(self.critics, self.actors, self.chosen, x, r, terminal, self.on["stale_unchosen"])
+        zero = terminal and self.on["terminal_value_zero"]
+        delta = low_level_step(self.critics, self.actors, self.chosen, x, r, zero, self.on["stale_unchosen"])
         if self.average_reward:
             self.r_bar += self.alpha_r * delta
         self.chosen = self._choose(x)
@@ -467,6 +472,8 @@ class CodeCatv:
 
 # the departures of the code's double actor-critic from Algorithm 1, each a switch (True: as the code)
 DAC_SWITCHES = {
+    "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
+                           "state's value)",
     "type_level_average": "the average reward moves with the type level's error (else the low level's)",
     "raw_low_reward": "the low level learns from the raw reward (else r - r_bar)",
     "best_type_bootstrap": "the low level bootstraps from the best type's value at s' (else the chosen type's)",
@@ -535,7 +542,8 @@ class CodeDoubleAc:
         for i in self.x:
             delta_hat -= self.w_hat[i]
             self.z_w[i] += 1.0
-        if not terminal:
+        zero = terminal and self.on["terminal_value_zero"]
+        if not zero:
             delta_hat += sum(self.w_hat[i] for i in x)
         backward = 1.0 if self.chosen == 1 else 0.0
         for i in at:
@@ -544,7 +552,7 @@ class CodeDoubleAc:
         self.w_hat += self.alpha_w_hat * delta_hat * self.z_w
         self.theta_hat += self.alpha_theta_hat * delta_hat * self.z_theta
         low_reward = reward if self.on["raw_low_reward"] else reward - r_bar
-        delta = low_level_step(self.critics, self.actors, self.chosen, x, low_reward, terminal,
+        delta = low_level_step(self.critics, self.actors, self.chosen, x, low_reward, zero,
                                self.on["stale_unchosen"], self.on["best_type_bootstrap"])
         self.r_bar += self.alpha_r * (delta_hat if self.on["type_level_average"] else delta)
         self.x = x
