@@ -16,7 +16,8 @@ def curve_of(rewards: np.ndarray, points: int) -> list[float]:
 
 
 def sweep(key, env, steps, configs, curves=(), trials=()):
-    spec = {"env": env, "steps": steps, "grid": {"alpha_w": [c["params"]["alpha_w"] for c in configs]}}
+    spec = {"env": env, "algorithm": "ac", "steps": steps,
+            "grid": {"alpha_w": [c["params"]["alpha_w"] for c in configs]}}
     return SweepData(key, 1, spec, configs, {"rows": []}, list(curves), list(trials))
 
 
