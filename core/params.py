@@ -27,7 +27,7 @@ from core.envs import ENVIRONMENTS, environment
 from core.errors import ParameterError
 from core.thesis_code import AGENTS as THESIS_AGENTS
 from core.thesis_code import ENVS as THESIS_ENVS
-from core.thesis_code import parameters as thesis_parameters
+from core.thesis_code import SWITCHES
 
 CORRECT = ("ac", "double_ac", "catv")
 THESIS = tuple(THESIS_AGENTS)  # the thesis' own code, bugs and all, on its own environments (design §13)
@@ -83,11 +83,32 @@ _TILES_COMMON = [
     Param("normalize_features", True, bool, anything, "unit-norm weighted features (false: binary)"),
 ]
 
+def _named(params: list[Param], *names: str) -> list[Param]:
+    by_name = {p.name: p for p in params}
+    return [by_name[n] for n in names]
+
+
+def _thesis_table(algorithm: str, env: str) -> list[Param]:
+    """A thesis-code agent's parameters: the correct agents' step sizes and decays (the same
+    meaning, defaults and checks), its switches, and its mountain car's start."""
+    params = [*_named(_AGENT, "alpha_theta", "alpha_w", "alpha_r", "lambda_theta", "lambda_w"),
+              Param("truncated", False, bool, anything, "truncated normal (true) or unbounded normal (false)")]
+    if algorithm == "thesis_catv":
+        params += _named(_CATV, "epsilon")
+    if algorithm == "thesis_double_ac":
+        params += _named(_DOUBLE_AC, "alpha_theta_hat", "alpha_w_hat")
+    if env == "mountaincar":
+        params.append(Param("fixed_start", True, bool, anything,
+                            "every reset at 0.6 (the code's unsigned division), else uniform on [0.6, 0.8]"))
+    return params + [Param(name, True, bool, anything, f"as the thesis code: {doc}")
+                     for name, doc in SWITCHES[algorithm].items()]
+
+
 def parameter_table(env: str, algorithm: str) -> dict[str, Param]:
     """Every parameter that applies to this environment and algorithm, by name."""
     check_env_algorithm(env, algorithm)
     if algorithm in THESIS:
-        return {p.name: p for p in thesis_parameters(algorithm, env)}
+        return {p.name: p for p in _thesis_table(algorithm, env)}
     params = list(_AGENT if algorithm != "ac" else [_SINGLE_LEVEL if p.name == "n_types" else p for p in _AGENT])
     if algorithm == "double_ac":
         params += _DOUBLE_AC

@@ -176,7 +176,7 @@ def significance_table(
 def best(samples: Mapping[K, Sequence[float] | np.ndarray]) -> K:
     """The key of the sample with the highest mean (thesis §4.2.3); the first on ties. A sample with
     a non-finite value (a run whose learning diverged) is never the best."""
-    scored = [(k, m) for k, v in samples.items() if (m := summarize(v).mean) is not None and math.isfinite(m)]
+    scored = [(k, m) for k, v in samples.items() if (m := summarize(v).mean) is not None]
     if not scored:
         raise ValueError("no sample has values with a finite mean")
     return max(scored, key=lambda km: km[1])[0]
@@ -438,8 +438,7 @@ def _best_of(configs: Sequence[np.ndarray], estimator: Estimator, reps: int,
              rng: np.random.Generator) -> tuple[int, float, np.ndarray] | None:
     """The best configuration's place and estimate (the first on ties), and the best of them in
     each resample (None if none ran); a configuration with a non-finite run is never the best."""
-    ran = [(i, x) for i, c in enumerate(configs)
-           if (x := _runs_by_tasks(c)).size and np.all(np.isfinite(x))]  # a missing value (None) is NaN
+    ran = [(i, x) for i, c in enumerate(configs) if (x := _runs_by_tasks(c)).size and not diverged(x.ravel())]
     if not ran:  # none ran, or every one has a run whose learning diverged
         return None
     estimates = [float(ESTIMATORS[estimator](c.ravel())) for _, c in ran]

@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 
-from core.checks import Param, anything, positive, unit_closed, unit_open_right
 from core.thesis_code.agents import AC, CARTPOLE, CATV, DOUBLE_AC, MOUNTAINCAR, Code, TypeLevel, run_code, type_level
 from core.thesis_code.learners import Actors, Critics, actors, traces
 from core.thesis_code.mt19937 import mt19937
@@ -59,28 +58,6 @@ SWITCHES: dict[str, dict[str, str]] = {
         "shared_exploration": "the type stream is seeded 0 for every trial (else from the trial's seed)",
     },
 }
-
-
-def parameters(agent: str, env: str) -> list[Param]:
-    """What a spec may set of a thesis-code agent on one of the code's environments."""
-    out = [
-        Param("alpha_theta", 0.001, float, positive, "the Gaussian actors' step size"),
-        Param("alpha_w", 0.001, float, positive, "the TD critics' step size"),
-        Param("alpha_r", 0.05, float, positive, "average-reward step size"),
-        Param("lambda_theta", 0.75, float, unit_open_right, "the actors' trace decay"),
-        Param("lambda_w", 0.9375, float, unit_open_right, "the critics' trace decay"),
-        Param("truncated", False, bool, anything, "truncated normal (true) or unbounded normal (false)"),
-    ]
-    if agent == "thesis_catv":
-        out.append(Param("epsilon", 0.1, float, unit_closed, "action-type exploration"))
-    if agent == "thesis_double_ac":
-        out += [Param("alpha_theta_hat", 0.01, float, positive, "the type-level (softmax) actor's step size"),
-                Param("alpha_w_hat", 0.001, float, positive, "the type-level critic's step size")]
-    if env == "mountaincar":
-        out.append(Param("fixed_start", True, bool, anything,
-                         "every reset at 0.6 (the code's unsigned division), else uniform on [0.6, 0.8]"))
-    return out + [Param(name, True, bool, anything, f"as the thesis code: {doc}")
-                  for name, doc in SWITCHES[agent].items()]
 
 
 # what a step size the thesis names drove in the code, where the two differ: the thesis' double

@@ -11,11 +11,9 @@ import numpy as np
 from core.compiled import compiled, inlined
 from core.policy import ndtri
 from core.thesis_code.mt19937 import uniform
+from core.traces import trace_length
 
-
-def trace_length(decay: float) -> int:
-    """How many pushed vectors a trace keeps: ceil(ln 0.05 / ln decay), 1 for no decay."""
-    return math.ceil(math.log(0.05) / math.log(decay)) if decay > 0 else 1
+THRESHOLD = 0.05  # the code truncates a trace where decay^k falls below it
 
 
 class Traces(NamedTuple):
@@ -28,8 +26,8 @@ class Traces(NamedTuple):
 
 
 def traces(k: int, n_features: int, n_tilings: int, decay: float, initial: np.ndarray) -> Traces:
-    """K traces of ``trace_length(decay)`` entries, learner k's weights all ``initial[k]``."""
-    length = trace_length(decay)
+    """K traces of ``trace_length(decay, THRESHOLD)`` entries, learner k's weights all ``initial[k]``."""
+    length = trace_length(decay, THRESHOLD)
     w = np.repeat(np.asarray(initial, dtype=np.float64)[:, None], n_features, axis=1)
     return Traces(w, np.zeros((k, length, n_tilings), dtype=np.int64), np.zeros((k, length), dtype=np.int64),
                   np.zeros((k, length)), np.zeros((k, 2), dtype=np.int64), np.array([decay]))

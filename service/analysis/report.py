@@ -111,9 +111,7 @@ def config_table(data: SweepData, field: str = "mean") -> str:
 
 
 def _interval(i: stats.Interval, digits: int = 1) -> str:
-    if i.low is None or i.high is None:
-        return "-"
-    return f"[{i.low:.{digits}f}, {i.high:.{digits}f}]"
+    return "-" if i.low is None or i.high is None else f"[{i.low:.{digits}f}, {i.high:.{digits}f}]"
 
 
 def interval_table(data: SweepData, estimator: stats.Estimator) -> str:

@@ -5,7 +5,6 @@ formatting of the prose (signed numbers with a true minus, ranges, p-values, Gre
 ``findings`` writes its sentences from these, so that a figure in them is read from the
 database, never typed."""
 
-import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -53,7 +52,7 @@ class Measured:
 
     def finite(self) -> list[dict[str, Any]]:
         """The configurations with a mean (none of their runs diverged)."""
-        return [c for c in self.configs() if c["mean"] is not None and math.isfinite(c["mean"])]
+        return [c for c in self.configs() if c["mean"] is not None]
 
     def best(self) -> dict[str, Any]:
         """As ``stats.best``: a configuration with a diverged run is never the best."""
