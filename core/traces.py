@@ -178,7 +178,7 @@ def moved_committed_values(group, history, start, n_singles, m, values, out):
         out[k] = moved_sum(w[:, k], pairs_old, pairs_new, cw[k, 2], total)
 
 
-@compiled
+@inlined
 def moved_sum(w_k, old, new, weight, total):
     """``total`` plus one learner's change of value over the changes old -> new of one class."""
     for q in range(old.shape[0]):
@@ -186,7 +186,7 @@ def moved_sum(w_k, old, new, weight, total):
     return total
 
 
-@compiled
+@inlined
 def ring_runs(first, last, ring):
     """The slots of steps first..last (at most ``ring`` of them) as two runs: a..a_end, 0..b_end."""
     n = last - first + 1
@@ -209,7 +209,7 @@ def add_pending(group, last, out):
         out[k] = pending_sum(g[:b_end], c[:b_end], o[:b_end], total)
 
 
-@compiled
+@inlined
 def pending_sum(g, c, overlap, total):
     """``total`` plus one learner's sum of c_j g_j x(s_j).x(s) over a run of slots."""
     for i in range(g.shape[0]):
@@ -337,7 +337,7 @@ def step_group(group, t, g, step):
         add_decayed(ring_c[k, :b_end], decay[split:], step[k])
 
 
-@compiled
+@inlined
 def add_decayed(c, decay, step):
     for i in range(c.shape[0]):
         c[i] += step * decay[i]

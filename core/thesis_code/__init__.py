@@ -13,13 +13,23 @@ from typing import Any
 
 import numpy as np
 
+from core.envs import environment
 from core.thesis_code.agents import AC, CARTPOLE, CATV, DOUBLE_AC, MOUNTAINCAR, Code, TypeLevel, run_code, type_level
 from core.thesis_code.learners import Actors, Critics, actors, traces
 from core.thesis_code.mt19937 import mt19937
-from core.thesis_code.tiles import CODERS, CodeTiles, code_tiles
+from core.thesis_code.tiles import CODERS, CodeTiles, code_tiles, grid_tiles
 
 AGENTS = {"thesis_ac": AC, "thesis_catv": CATV, "thesis_double_ac": DOUBLE_AC}
 ENVS = {"cartpole": CARTPOLE, "mountaincar": MOUNTAINCAR}
+
+# the departures of the code's tile coder and simulators, which every agent is subject to
+_CODER_AND_SIMULATORS = {
+    "code_tiles": "the code's tile coder: theta's tiles 0.0836 rad wide (else 0.0838), twice the ranges of x, "
+                  "theta and mountain car's velocity, unbounded speeds aliasing their extreme cells (else the "
+                  "correct agents' coder with the environment's default ranges, tiles and offsets)",
+    "rounded_angle": "cart pole: it fails past 0.2095 rad (else 12 degrees, 0.20944)",
+    "goal_at_any_speed": "mountain car: the goal is p >= 0.45 whatever the speed (else also v >= 0)",
+}
 
 SWITCHES: dict[str, dict[str, str]] = {
     "thesis_ac": {
@@ -30,11 +40,14 @@ SWITCHES: dict[str, dict[str, str]] = {
         "single_level_tiles": "its own tile coder (cart pole 8 tiles x 8 offsets, mountain car 10 offsets), not "
                               "the multilevel agents' (10 x 10, 16)",
         "absolute_sigma": "sigma in [1/64, 1/2] from 1/8 (else W/64, W/4, W/8 of its width W = 2)",
+        **_CODER_AND_SIMULATORS,
     },
     "thesis_catv": {
         "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
                                "state's value)",
         "greedy_nan": "the greedy type is always backward (the code compares NaNs)",
+        "ties_backward": "with greedy_nan off: a tie of the type values is backward, as the code's '>' (else at "
+                         "random, from the exploration stream)",
         "shared_exploration": "the exploration stream is seeded 0 for every trial (else from the trial's seed)",
         "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last "
                           "sample (else every trace decays, only the chosen adds, every learner steps)",
@@ -44,6 +57,7 @@ SWITCHES: dict[str, dict[str, str]] = {
         "shared_range": "cart pole: both types act on [-1, 1] (else forward [0, 1], backward [-1, 0])",
         "absolute_sigma": "sigma in [1/64, 1/4] from 1/8, whatever the type's width (else W/64, W/4, W/8)",
         "off_center_mean": "cart pole: the means start at +-0.5 (else mid-interval)",
+        **_CODER_AND_SIMULATORS,
     },
     "thesis_double_ac": {
         "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
@@ -56,6 +70,7 @@ SWITCHES: dict[str, dict[str, str]] = {
         "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last "
                           "sample",
         "shared_exploration": "the type stream is seeded 0 for every trial (else from the trial's seed)",
+        **_CODER_AND_SIMULATORS,
     },
 }
 
@@ -68,10 +83,19 @@ THESIS_LABELS: dict[str, dict[str, str]] = {
 }
 
 
+SHIFT = {"cartpole": (0.0, 0.0, 0.0, 0.0), "mountaincar": (1.2, 0.0)}  # the code's coordinates less Gymnasium's
+
+
 @cache
 def tiles_of(env: str, which: str) -> CodeTiles:
-    """The code's tile coder of ``env``: "single" (its single-level agent's) or "multi"."""
-    return code_tiles(CODERS[(env, which)])
+    """The code's tile coder of ``env``: "single" (its single-level agent's), "multi", or
+    "correct" (the correct agents' default coder, in the code's coordinates)."""
+    if which != "correct":
+        return code_tiles(CODERS[(env, which)])
+    e = environment(env)
+    shift = np.array(SHIFT[env])
+    return grid_tiles(np.array([v.low for v in e.variables]) + shift, np.array([v.high for v in e.variables]) + shift,
+                      np.array([v.tiles for v in e.variables]), e.offsets)
 
 
 def _critics(k: int, tiles: CodeTiles, decay: float, alpha: float) -> Critics:
@@ -89,7 +113,8 @@ def build(env: str, agent: str, p: Mapping[str, Any],
     on = {name: bool(p.get(name, True)) for name in SWITCHES[agent]}
     cartpole = env == "cartpole"
     kind = AGENTS[agent]
-    tiles = tiles_of(env, "single" if kind == AC and on["single_level_tiles"] else "multi")
+    single = kind == AC and on["single_level_tiles"]
+    tiles = tiles_of(env, ("single" if single else "multi") if on["code_tiles"] else "correct")
     fw, n, truncated = tiles.weights, tiles.total, bool(p["truncated"])
     shared_decay = kind != DOUBLE_AC and cartpole and on["shared_decay"]
     lambda_w = p["lambda_theta"] if shared_decay else p["lambda_w"]
@@ -110,11 +135,13 @@ def build(env: str, agent: str, p: Mapping[str, Any],
     dac = kind == DOUBLE_AC
     code = Code(
         kind=kind, env=ENVS[env], fixed_start=bool(p.get("fixed_start", True)),
+        angle_limit=0.2095 if on["rounded_angle"] else environment("cartpole").constants().failure_angle,
+        goal_at_any_speed=on["goal_at_any_speed"],
         scale=10.0 if kind == AC and cartpole and on["tenfold_action"] else 1.0,
         epsilon=float(p.get("epsilon", 0.0)) if kind == CATV else 0.0, alpha_r=float(p["alpha_r"]),
         average_reward=not (kind == CATV and cartpole and on["no_average_reward"]),
         confine=kind == CATV and not truncated and not on["unconfined_types"],
-        greedy_nan=kind == CATV and on["greedy_nan"],
+        greedy_nan=kind == CATV and on["greedy_nan"], ties_backward=kind != CATV or on["ties_backward"],
         stale=kind == AC or on["stale_unchosen"], best_bootstrap=not dac or on["best_type_bootstrap"],
         eligibility_at_next=dac and on["eligibility_at_next"], raw_low_reward=dac and on["raw_low_reward"],
         type_level_average=dac and on["type_level_average"], terminal_zero=on["terminal_value_zero"],

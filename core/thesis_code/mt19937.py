@@ -3,7 +3,7 @@ uint64[625] array, the 624 words of its state and the index of the next one."""
 
 import numpy as np
 
-from core.compiled import compiled
+from core.compiled import compiled, inlined
 
 N, M = 624, 397
 MAX = 4294967295.0  # rng.max()
@@ -29,7 +29,7 @@ def _twist(mt):
         mt[i] = mt[(i + M) % N] ^ (y >> np.uint64(1)) ^ (matrix if y & np.uint64(1) else np.uint64(0))
 
 
-@compiled
+@inlined
 def draw(mt):
     """The next 32-bit draw, ``rng()``."""
     if mt[N] >= N:
@@ -44,13 +44,13 @@ def draw(mt):
     return y
 
 
-@compiled
+@inlined
 def fraction(mt):
     """``(double)rng() / rng.max()``: the closed interval [0, 1]."""
     return float(draw(mt)) / MAX
 
 
-@compiled
+@inlined
 def uniform(mt, a, b):
     """``std::uniform_real_distribution<double>(a, b)(rng)`` of libstdc++ (generate_canonical
     from two draws)."""

@@ -3,6 +3,7 @@ laid out once as arrays, and the active features of a state found from them."""
 
 import itertools
 import math
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -38,46 +39,62 @@ def code_tiles(dims: tuple[Dimension, ...], subspaces: tuple[int, ...] = (0, 1, 
                exponent: float = 0.5) -> CodeTiles:
     """Every tiling in the code's order: subspace sizes in turn, subspaces lexicographic, offset
     vectors with the last dimension changing fastest; cells numbered first dimension fastest."""
+    hi = np.array([d.width * d.tiles - 1e-8 for d in dims])
+    return _layout(np.where([d.signed for d in dims], -hi, 0.0), hi, np.array([d.width for d in dims]),
+                   [d.cells for d in dims], [d.offsets for d in dims],
+                   lambda i, o: dims[i].width * o / dims[i].offsets, subspaces, exponent)
+
+
+def grid_tiles(low: np.ndarray, high: np.ndarray, tiles: np.ndarray, offsets: int) -> CodeTiles:
+    """The correct agents' tile coder (design §2) in the code's layout: each variable clipped to
+    [low, high] and split into ``tiles``, its tiling at offset o shifted by o / offsets of a tile
+    (cell ``floor((x - low) / width + o / offsets)``, ``tiles + 1`` cells). The same tilings and
+    weights as core.tiles, numbered in the code's order."""
+    width = (high - low) / tiles
+    return _layout(np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64), width,
+                   [int(n) + 1 for n in tiles], [offsets] * len(low),
+                   lambda i, o: low[i] - width[i] * o / offsets, (0, 1, 2), 0.5)
+
+
+def _layout(lo: np.ndarray, hi: np.ndarray, width: np.ndarray, cells: list[int], offsets: list[int],
+            shift: Callable[[int, int], float], subspaces: tuple[int, ...], exponent: float) -> CodeTiles:
     rows: list[tuple[list[int], list[float], int, int]] = []
     base = 0
     for d in subspaces:
-        for subspace in itertools.combinations(range(len(dims)), d):
-            count = math.prod(dims[i].offsets for i in subspace)
-            size = math.prod(dims[i].cells for i in subspace)
-            for offsets in itertools.product(*(range(dims[i].offsets) for i in subspace)):
-                rows.append((list(subspace), [dims[i].width * o / dims[i].offsets for i, o in zip(subspace, offsets,
-                                                                                                   strict=True)],
-                             count, base))
+        for subspace in itertools.combinations(range(len(cells)), d):
+            count = math.prod(offsets[i] for i in subspace)
+            size = math.prod(cells[i] for i in subspace)
+            for vector in itertools.product(*(range(offsets[i]) for i in subspace)):
+                rows.append((list(subspace), [shift(i, o) for i, o in zip(subspace, vector, strict=True)], count,
+                             base))
                 base += size
     raw = [count ** -exponent for _, _, count, _ in rows]
     norm = math.sqrt(sum(r * r for r in raw))
     t = len(rows)
-    tdims, shift = np.full((t, 2), -1, dtype=np.int64), np.zeros((t, 2))
+    tdims, shifts = np.full((t, 2), -1, dtype=np.int64), np.zeros((t, 2))
     for k, (sub, off, _, _) in enumerate(rows):
         tdims[k, : len(sub)] = sub
-        shift[k, : len(off)] = off
-    hi = np.array([d.width * d.tiles - 1e-8 for d in dims])
-    return CodeTiles(np.where([d.signed for d in dims], -hi, 0.0), hi, np.array([d.width for d in dims]),
-                     np.array([d.cells for d in dims], dtype=np.int64), tdims, shift,
+        shifts[k, : len(off)] = off
+    return CodeTiles(lo, hi, width, np.array(cells, dtype=np.int64), tdims, shifts,
                      np.array([b for _, _, _, b in rows], dtype=np.int64), np.array([r / norm for r in raw]), base)
 
 
 @compiled
 def active(tiles, state, out):
-    """out[t] = the active feature of tiling t at ``state`` (clipped to each dimension's range)."""
-    x = np.minimum(np.maximum(state, tiles.lo), tiles.hi)
+    """out[0, t] = the active feature of tiling t at ``state`` (clipped to each dimension's range)."""
     for t in range(len(tiles.base)):
         index, stride = 0, 1
         for j in range(2):
             i = tiles.dims[t, j]
             if i >= 0:
                 cells = tiles.cells[i]
-                cell = int(math.floor((x[i] - tiles.shift[t, j]) / tiles.width[i])) % cells
+                x = min(max(state[i], tiles.lo[i]), tiles.hi[i])
+                cell = int(math.floor((x - tiles.shift[t, j]) / tiles.width[i])) % cells
                 if cell < 0:
                     cell += cells
                 index += cell * stride
                 stride *= cells
-        out[t] = tiles.base[t] + index
+        out[0, t] = tiles.base[t] + index
 
 
 def _cart_pole(tiles: int) -> tuple[Dimension, ...]:

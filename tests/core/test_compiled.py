@@ -23,6 +23,8 @@ PER_STEP = {
     "core.envs.mountaincar": ["mountaincar_step", "mountaincar_reset"],
     "core.envs.pendulum": ["pendulum_step", "pendulum_reset", "pendulum_observe", "angle_normalize"],
     "core.envs.acrobot": ["acrobot_step", "acrobot_reset"],
+    "core.thesis_code.learners": ["low_level_step"],  # the thesis-code agents' learners
+    "core.thesis_code.tiles": ["active"],
 }
 
 COUNT = """
@@ -33,6 +35,9 @@ from core import envs
 for env, algorithm, params in (("cartpole", "double_ac", {"shared_critic": True}),
                                ("mountaincar", "catv", {"type_target": "chosen"})):
     core.run_trial(env, algorithm, params, 50, 0, 1)
+from core.thesis_code import code_trial
+code_trial("mountaincar", "thesis_catv", dict(alpha_w=0.01, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.75,
+                                              alpha_r=0.0005, epsilon=0.1, truncated=False), 50, 0)
 for env in ("pendulum", "acrobot"):  # their own compiled functions, without two more kernels to compile
     e, p = envs.environment(env), envs.constants_of(env)
     state, out = np.zeros(len(e.variables)), np.zeros(len(e.variables))

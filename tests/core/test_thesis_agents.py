@@ -191,7 +191,8 @@ def test_the_single_level_switches_give_the_text_s_agent():
     assert set(code.on) == set(AC_SWITCHES) and all(code.on.values())
     assert (code.scale, text.scale) == (10.0, 1.0)
     assert (code.critic.decay, text.critic.decay) == (CP["lambda_theta"], CP["lambda_w"])
-    assert (code.coder, text.coder) == (problem.single, problem.multi)
+    assert (code.coder, text.coder) == (problem.single, problem.correct)
+    assert CodeAc(problem, {**CP, "single_level_tiles": False}).coder == problem.multi
     x = text.coder.active((0.0, 0.0, 0.0, 0.0))
     assert text.actor.distribution(x)[1] == pytest.approx(1 / 4) and code.actor.distribution(
         code.coder.active((0.0, 0.0, 0.0, 0.0)))[1] == pytest.approx(1 / 8)

@@ -20,7 +20,7 @@ STEPS = {"cartpole": 60, "mountaincar": 100}  # the reference's cart pole is slo
 # switches whose path only cart pole takes, or takes within these steps (a failure: mountain car
 # reaches no goal in so few)
 ON_CARTPOLE = {"tenfold_action", "shared_decay", "no_average_reward", "shared_range", "off_center_mean",
-               "terminal_value_zero"}
+               "terminal_value_zero", "rounded_angle"}
 
 
 def same_run(env: str, agent: str, p: dict, seed: int = 3) -> tuple[float, int]:
@@ -39,6 +39,8 @@ CASES += [(env, agent, {"truncated": True}) for env in ("cartpole", "mountaincar
 # reference is the quicker; the code paths a switch takes are the same on both)
 CASES += [("cartpole" if name in ON_CARTPOLE else "mountaincar", agent, {name: False})
           for agent, names in SWITCHES.items() for name in names]
+CASES += [("cartpole", agent, {"code_tiles": False}) for agent in SWITCHES]  # its coder differs most there
+CASES += [(env, "thesis_catv", {"greedy_nan": False, "ties_backward": False}) for env in ("cartpole", "mountaincar")]
 
 
 @pytest.mark.parametrize(("env", "agent", "extra"), CASES,
@@ -78,12 +80,12 @@ def test_the_tile_coders_are_the_references(key):
     tiles = code_tiles(CODERS[key])
     assert tiles.total == coder.total() and tiles.weights.tolist() == coder.weights()
     rng = np.random.default_rng(0)
-    out = np.zeros(len(tiles.base), dtype=np.int64)
+    out = np.zeros((1, len(tiles.base)), dtype=np.int64)
     span = np.array([d.width * d.tiles for d in CODERS[key]])
     for _ in range(200):
         state = rng.normal(0, 0.7, len(span)) * span  # beyond the clip now and then
         active(tiles, state, out)
-        assert out.tolist() == coder.active(tuple(state))
+        assert out[0].tolist() == coder.active(tuple(state))
 
 
 def test_run_trial_runs_the_thesis_agents_with_their_parameters_checked():
@@ -102,3 +104,36 @@ def test_run_trial_runs_the_thesis_agents_with_their_parameters_checked():
         run_trial("cartpole", "thesis_ac", {"epsilon": 0.1}, 10, 0)
     with pytest.raises(ParameterError, match="greedy_nan: must be true or false"):
         run_trial("mountaincar", "thesis_catv", {"greedy_nan": 1}, 10, 0)
+
+
+@pytest.mark.parametrize("decay", [0.0, 0.5, 0.9375])
+def test_the_regrouped_trace_is_the_codes_ring_over_long_runs(decay):
+    """The kernel's trace (a sum over the features held, over a running scale that is multiplied
+    out below 1e-100, the vector leaving the window subtracted) against the code's plain ring of
+    the last L vectors, over 5,000 pushes: long enough for the scale to be multiplied out (every
+    ~330 pushes at 0.5), with vectors that share features, empty ones and zero scales."""
+    from core.thesis_code.learners import push, step, traces, value
+    from core.traces import trace_length
+
+    rng = np.random.default_rng(int(decay * 1000))
+    n_features, fw = 40, np.array([0.5, 0.5, 0.5, 0.5])
+    tr = traces(1, n_features, len(fw), decay, np.zeros(1))
+    length = trace_length(decay, 0.05)
+    ring: list[tuple[np.ndarray, float]] = []
+    w = np.zeros(n_features)
+    pool = [rng.choice(n_features, 4, replace=False) for _ in range(12)]  # as tilings: no repeats in one
+    for t in range(5000):
+        x = pool[rng.integers(12)]
+        n = 0 if rng.random() < 0.05 else 4
+        scale = 0.0 if rng.random() < 0.05 else rng.normal()
+        delta = rng.normal()
+        push(tr, 0, x.reshape(1, 4).astype(np.int64), 0, n, scale, fw)
+        step(tr, 0, delta)
+        ring = [(x[:n], scale), *ring][:length]
+        for j, (v, s) in enumerate(ring):
+            w[v] += delta * decay ** j * s * fw[: len(v)]
+        if t % 500 == 0:
+            np.testing.assert_allclose(tr.w[0], w, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(tr.w[0], w, rtol=1e-9, atol=1e-9)
+    probe = np.array([pool[0]], dtype=np.int64)
+    assert value(tr, 0, probe, 0, 4, fw) == pytest.approx(float(w[pool[0]] @ fw), rel=1e-9, abs=1e-9)

@@ -78,6 +78,51 @@ class TileCoder:
         return out
 
 
+@dataclass(frozen=True)
+class GridCoder:
+    """The correct agents' tile coder (design §2) with the code's layout: each variable clipped to
+    [low, high] and cut into ``tiles``, its tiling at offset o in cell ``floor((x - low) / width +
+    o / offsets)`` of ``tiles + 1``; tilings, numbering and weights ordered as ``TileCoder``'s."""
+    low: tuple[float, ...]
+    high: tuple[float, ...]
+    tiles: tuple[int, ...]
+    offsets: int
+
+    def _coder(self) -> TileCoder:  # the same subspaces, offset vectors and cell counts
+        return TileCoder(tuple(Dimension(False, True, 1.0, n, self.offsets) for n in self.tiles))
+
+    def total(self) -> int:
+        return self._coder().total()
+
+    def weights(self) -> list[float]:
+        return self._coder().weights()
+
+    def active(self, state: tuple[float, ...]) -> list[int]:
+        out, base = [], 0
+        for subspace, offsets, _ in self._coder().tilings():
+            index, stride = 0, 1
+            for i, o in zip(subspace, offsets, strict=True):
+                width = (self.high[i] - self.low[i]) / self.tiles[i]
+                x = min(max(state[i], self.low[i]), self.high[i])
+                cell = min(max(math.floor((x - self.low[i]) / width + o / self.offsets), 0), self.tiles[i])
+                index += cell * stride
+                stride *= self.tiles[i] + 1
+            out.append(base + index)
+            base += stride
+        return out
+
+
+def grid_coder(env: str, shift: tuple[float, ...]) -> GridCoder:
+    """The correct agents' default coder of ``env`` (its registered ranges), moved into the code's
+    coordinates by ``shift``."""
+    from core.envs import environment
+
+    e = environment(env)
+    return GridCoder(tuple(v.low + d for v, d in zip(e.variables, shift, strict=True)),
+                     tuple(v.high + d for v, d in zip(e.variables, shift, strict=True)),
+                     tuple(v.tiles for v in e.variables), e.offsets)
+
+
 # the code's configurations (design §13): cart pole (x, x_dot, theta, theta_dot) and
 # mountain car (position shifted by +1.2, velocity)
 CARTPOLE_SINGLE = TileCoder((Dimension(True, True, 0.96, 8, 8), Dimension(True, False, 0.4, 8, 8),
@@ -220,10 +265,12 @@ class GaussianActor:
 
 class CodeCartPole:
     """Cart pole of the code: a continuous force of clip(a, -1, 1) N, Euler steps of dt 0.02, failure
-    past 2.4 m or 0.2095 rad (strict), resets drawn as four fractions of mt19937 (closed interval)."""
+    past 2.4 m or 0.2095 rad (strict; ``rounded_angle`` off: 12 degrees), resets drawn as four
+    fractions of mt19937 (closed interval)."""
 
-    def __init__(self) -> None:
+    def __init__(self, rounded_angle: bool = True) -> None:
         self.state = [0.0, 0.0, 0.0, 0.0]
+        self.angle = 0.2095 if rounded_angle else 12 * 2 * math.pi / 360
 
     def reset(self, rng: Mt19937) -> None:
         self.state = [rng.fraction() * 0.1 - 0.05 for _ in range(4)]  # x, x_dot, theta, theta_dot in order
@@ -238,7 +285,7 @@ class CodeCartPole:
         x_acc = temp - 0.05 * theta_acc * cos / 1.1
         self.state = [x + dt * x_dot, x_dot + dt * x_acc, theta + dt * theta_dot, theta_dot + dt * theta_acc]
         x, _, theta, _ = self.state
-        return x < -2.4 or x > 2.4 or theta < -0.2095 or theta > 0.2095
+        return x < -2.4 or x > 2.4 or theta < -self.angle or theta > self.angle
 
 
 class CodeMountainCar:
@@ -246,9 +293,10 @@ class CodeMountainCar:
     condition on the velocity); every reset at 0.6 (-0.6 in Gymnasium's coordinates), since
     ``rng() / rng.max()`` divides unsigned integers (one draw)."""
 
-    def __init__(self, fixed_start: bool = True) -> None:
+    def __init__(self, fixed_start: bool = True, any_speed: bool = True) -> None:
         self.state = [0.0, 0.0]
         self.fixed_start = fixed_start  # off: the division the code meant, uniform on [0.6, 0.8]
+        self.any_speed = any_speed  # off: the goal also needs v >= 0, as Gymnasium's
 
     def reset(self, rng: Mt19937) -> None:
         fraction = rng.draw() // Mt19937.MAX if self.fixed_start else rng.fraction()
@@ -264,7 +312,7 @@ class CodeMountainCar:
         if p == 0 and v < 0:
             v = 0.0
         self.state = [p, v]
-        return p >= 1.65
+        return p >= 1.65 and (self.any_speed or v >= 0)
 
 
 # --- the agents and the loop (docs: design §13) --------------------------------------------------
@@ -327,9 +375,17 @@ class CodeProblem:
     name: str  # "cartpole" or "mountaincar"
     single: TileCoder
     multi: TileCoder
+    correct: GridCoder
 
     def make(self, p: dict | None = None) -> "CodeCartPole | CodeMountainCar":
-        return CodeCartPole() if self.name == "cartpole" else CodeMountainCar((p or {}).get("fixed_start", True))
+        p = p or {}
+        if self.name == "cartpole":
+            return CodeCartPole(p.get("rounded_angle", True))
+        return CodeMountainCar(p.get("fixed_start", True), p.get("goal_at_any_speed", True))
+
+    def coder(self, p: dict, code: "TileCoder") -> "TileCoder | GridCoder":
+        """``code`` unless the switch ``code_tiles`` is off."""
+        return code if p.get("code_tiles", True) else self.correct
 
     def reward(self, terminal: bool) -> float:
         """Cart pole: -1 on a failure, else 0; mountain car: 0 on the goal, else -1."""
@@ -338,8 +394,18 @@ class CodeProblem:
         return 0.0 if terminal else -1.0
 
 
-PROBLEMS = {"cartpole": CodeProblem("cartpole", CARTPOLE_SINGLE, CARTPOLE_MULTI),
-            "mountaincar": CodeProblem("mountaincar", MOUNTAINCAR_SINGLE, MOUNTAINCAR_MULTI)}
+PROBLEMS = {"cartpole": CodeProblem("cartpole", CARTPOLE_SINGLE, CARTPOLE_MULTI, grid_coder("cartpole", (0.0,) * 4)),
+            "mountaincar": CodeProblem("mountaincar", MOUNTAINCAR_SINGLE, MOUNTAINCAR_MULTI,
+                                       grid_coder("mountaincar", (1.2, 0.0)))}
+
+# the departures of the code's tile coder and simulators, which every agent is subject to
+CODER_AND_SIMULATORS = {
+    "code_tiles": "the code's tile coder: theta's tiles 0.0836 rad wide (else 0.0838), twice the ranges of x, "
+                  "theta and mountain car's velocity, unbounded speeds aliasing their extreme cells (else the "
+                  "correct agents' coder with the environment's default ranges, tiles and offsets)",
+    "rounded_angle": "cart pole: it fails past 0.2095 rad (else 12 degrees, 0.20944)",
+    "goal_at_any_speed": "mountain car: the goal is p >= 0.45 whatever the speed (else also v >= 0)",
+}
 
 
 # the departures of the code's single-level agent from the text, each a switch (True: as the code)
@@ -351,6 +417,7 @@ AC_SWITCHES = {
     "single_level_tiles": "its own tile coder (cart pole 8 tiles x 8 offsets, mountain car 10 offsets), not the "
                           "multilevel agents' (10 x 10, 16)",
     "absolute_sigma": "sigma in [1/64, 1/2] from 1/8 (else W/64, W/4, W/8 of its width W = 2)",
+    **CODER_AND_SIMULATORS,
 }
 
 
@@ -363,7 +430,7 @@ class CodeAc:
     def __init__(self, problem: CodeProblem, p: dict) -> None:
         self.on = {name: p.get(name, True) for name in AC_SWITCHES}
         self.problem = problem
-        self.coder = problem.single if self.on["single_level_tiles"] else problem.multi
+        self.coder = problem.coder(p, problem.single if self.on["single_level_tiles"] else problem.multi)
         fw, total = self.coder.weights(), self.coder.total()
         cartpole = problem.name == "cartpole"
         lambda_w = p["lambda_theta"] if cartpole and self.on["shared_decay"] else p["lambda_w"]
@@ -392,6 +459,8 @@ CATV_SWITCHES = {
     "terminal_value_zero": "at a failure or goal V(s') is 0 though learning continues (else the reset "
                            "state's value)",
     "greedy_nan": "the greedy type is always backward (the code compares NaNs)",
+    "ties_backward": "with greedy_nan off: a tie of the type values is backward, as the code's '>' (else at "
+                     "random, from the exploration stream)",
     "shared_exploration": "the exploration stream is seeded 0 for every trial (else from the trial's seed)",
     "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample "
                       "(else every trace decays, only the chosen adds, every learner steps)",
@@ -401,6 +470,7 @@ CATV_SWITCHES = {
     "shared_range": "cart pole: both types act on [-1, 1] (else forward [0, 1], backward [-1, 0])",
     "absolute_sigma": "sigma in [1/64, 1/4] from 1/8, whatever the type's width (else W/64, W/4, W/8)",
     "off_center_mean": "cart pole: the means start at +-0.5 (else mid-interval)",
+    **CODER_AND_SIMULATORS,
 }
 
 
@@ -416,7 +486,7 @@ class CodeCatv:
 
     def __init__(self, problem: CodeProblem, p: dict, seed: int = 0) -> None:
         self.on = {name: p.get(name, True) for name in CATV_SWITCHES}
-        self.problem, self.coder = problem, problem.multi
+        self.problem, self.coder = problem, problem.coder(p, problem.multi)
         fw, total = self.coder.weights(), self.coder.total()
         cartpole = problem.name == "cartpole"
         lambda_w = p["lambda_theta"] if cartpole and self.on["shared_decay"] else p["lambda_w"]
@@ -443,7 +513,10 @@ class CodeCatv:
             return 0 if self.types.fraction() < 0.5 else 1
         if self.on["greedy_nan"]:
             return 1
-        return 0 if self.critics[0].value(x) > self.critics[1].value(x) else 1  # ties backward, as the code's ">"
+        forward, backward = self.critics[0].value(x), self.critics[1].value(x)
+        if forward == backward and not self.on["ties_backward"]:
+            return 0 if self.types.fraction() < 0.5 else 1
+        return 0 if forward > backward else 1  # ties backward, as the code's ">"
 
     def _act(self, rng: Mt19937, x: list[int]) -> float:
         a = self.actors[self.chosen].act(rng, x)
@@ -481,6 +554,7 @@ DAC_SWITCHES = {
     "type_decay_theta": "the type critic's trace decays with lambda_theta (else lambda_w)",
     "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample",
     "shared_exploration": "the type stream is seeded 0 for every trial (else from the trial's seed)",
+    **CODER_AND_SIMULATORS,
 }
 
 
@@ -498,7 +572,7 @@ class CodeDoubleAc:
 
     def __init__(self, problem: CodeProblem, p: dict, seed: int = 0) -> None:
         self.on = {name: p.get(name, True) for name in DAC_SWITCHES}
-        self.problem, self.coder = problem, problem.multi
+        self.problem, self.coder = problem, problem.coder(p, problem.multi)
         fw, total = self.coder.weights(), self.coder.total()
         self.n = total
         self.w_hat, self.theta_hat = np.zeros(total), np.zeros(2 * total)
