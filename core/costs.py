@@ -44,12 +44,13 @@ class CostModel:
         rate = self.per_step.get((env, algorithm), PRIOR_PER_STEP.get((env, algorithm), UNKNOWN_PER_STEP))
         return self.setup + steps * rate
 
-    def observe(self, env: str, algorithm: str, steps: int, kernel_seconds: float, wall_seconds: float) -> None:
-        """A finished trial: its steps took ``kernel_seconds``, the whole of it ``wall_seconds``."""
+    def observe(self, env: str, algorithm: str, steps: int, kernel_seconds: float, setup_seconds: float) -> None:
+        """A finished trial: its steps took ``kernel_seconds`` (CPU time, where it is known), the
+        rest of it (building its learners, the task around it) ``setup_seconds``."""
         key = (env, algorithm)
         rate = kernel_seconds / steps
         self.per_step[key] = rate if key not in self.per_step else (1 - WEIGHT) * self.per_step[key] + WEIGHT * rate
-        self.setup = (1 - WEIGHT) * self.setup + WEIGHT * max(0.0, wall_seconds - kernel_seconds)
+        self.setup = (1 - WEIGHT) * self.setup + WEIGHT * max(0.0, setup_seconds)
 
 
 def work(model: CostModel, trials: Iterable[tuple[str, str, int, int]]) -> float:

@@ -32,7 +32,8 @@ class TrialResult:
     events: int
     curve: np.ndarray
     steps: int
-    seconds: float
+    seconds: float  # wall time of the steps
+    cpu_seconds: float | None = None  # CPU time of the thread that ran them (a busy machine does not stretch it)
 
 
 def trial_streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
@@ -114,17 +115,17 @@ def run_trial_recorded(
     history, critics, actors = build_learners(algorithm, r, coder)
     agent_rng, env_rng = trial_streams(seed)
     actions = np.zeros((steps if record else 0, 2))
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.thread_time()
     total, events, curve = run_agent(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
                                      history, critics, actors, steps, curve_points, agent_rng, env_rng, actions)
-    seconds = time.perf_counter() - start
-    return TrialResult(float(total), int(events), curve, steps, seconds), actions
+    return TrialResult(float(total), int(events), curve, steps, time.perf_counter() - start,
+                       time.thread_time() - cpu), actions
 
 
 def _thesis_trial(env: str, algorithm: str, r: Mapping[str, Any], steps: int, seed: int, curve_points: int,
                   record: bool) -> tuple[TrialResult, np.ndarray]:
     """A trial of the thesis code's own agents (``core.thesis_code``): its streams are
     std::mt19937(seed), as the code's were."""
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.thread_time()
     total, events, curve, actions = code_trial(env, algorithm, r, steps, seed, curve_points, record)
-    return TrialResult(total, events, curve, steps, time.perf_counter() - start), actions
+    return TrialResult(total, events, curve, steps, time.perf_counter() - start, time.thread_time() - cpu), actions

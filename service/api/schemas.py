@@ -74,7 +74,8 @@ class TrialOut(BaseModel):
     attempts: int
     total_return: float | None
     events: int | None
-    seconds: float | None
+    seconds: float | None = Field(description="wall time of the trial's steps")
+    cpu_seconds: float | None = Field(description="their CPU time (none for trials stored before it was kept)")
     node_id: str | None
     error: str | None
 

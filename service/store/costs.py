@@ -23,9 +23,10 @@ class Estimate:
 
 
 def observed(session: Session, recent: int = RECENT) -> dict[tuple[str, str], tuple[float, int]]:
-    """Seconds and steps of the newest finished trials, per environment and algorithm."""
-    newest = (select(Trial.config_id, Trial.seconds).where(Trial.status == TrialStatus.done,
-                                                           Trial.seconds.is_not(None))
+    """Seconds and steps of the newest finished trials, per environment and algorithm: their CPU
+    time where it was kept (a busy machine stretches wall time, not CPU time), else wall time."""
+    spent = func.coalesce(Trial.cpu_seconds, Trial.seconds).label("seconds")
+    newest = (select(Trial.config_id, spent).where(Trial.status == TrialStatus.done, Trial.seconds.is_not(None))
               .order_by(Trial.id.desc()).limit(recent).subquery())
     rows = session.execute(select(Config.env, Config.algorithm, func.sum(newest.c.seconds), func.sum(Config.steps))
                            .join(newest, newest.c.config_id == Config.id)

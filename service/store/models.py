@@ -126,7 +126,8 @@ class Trial(Base):
     finished_at: Mapped[datetime | None] = mapped_column(Timestamp)
     total_return: Mapped[float | None] = mapped_column(Float)
     events: Mapped[int | None] = mapped_column(Integer)
-    seconds: Mapped[float | None] = mapped_column(Float)
+    seconds: Mapped[float | None] = mapped_column(Float)  # wall time of its steps
+    cpu_seconds: Mapped[float | None] = mapped_column(Float)  # their CPU time (none before revision 0004)
     curve: Mapped[bytes | None] = mapped_column(LargeBinary)  # float64 little-endian, one per point
     error: Mapped[str | None] = mapped_column(Text)
 

@@ -65,6 +65,7 @@ def trial_fields(t: Trial, params: dict[str, Any]) -> dict[str, Any]:
     """A trial as the API shows it (``GET /sweeps/{id}/trials``)."""
     return {"trial_id": t.id, "config_id": t.config_id, "params": params, "seed": t.seed, "status": t.status,
             "attempts": t.attempts, "total_return": t.total_return, "events": t.events, "seconds": t.seconds,
+            "cpu_seconds": t.cpu_seconds,
             "node_id": t.node_id, "error": t.error}
 
 

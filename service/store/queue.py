@@ -175,7 +175,8 @@ def record_result(
 _TRIALS = cast(Table, Trial.__table__)
 _RECORD = (update(_TRIALS).where(_TRIALS.c.id == bindparam("trial_id"), _TRIALS.c.status != TrialStatus.done)
            .values(status=TrialStatus.done, total_return=bindparam("r_return"), events=bindparam("r_events"),
-                   seconds=bindparam("r_seconds"), curve=bindparam("r_curve"), finished_at=bindparam("r_at"),
+                   seconds=bindparam("r_seconds"), cpu_seconds=bindparam("r_cpu"), curve=bindparam("r_curve"),
+                   finished_at=bindparam("r_at"),
                    lease_expires_at=None, error=None, node_id=bindparam("r_node")))
 
 
@@ -188,7 +189,8 @@ def record_results(*, session: Session, results: Sequence[tuple[int, TrialResult
         return 0
     now = utcnow()
     rows = [{"trial_id": tid, "r_return": r.total_return if math.isfinite(r.total_return) else None,
-             "r_events": r.events, "r_seconds": r.seconds, "r_curve": np.asarray(r.curve, dtype="<f8").tobytes(),
+             "r_events": r.events, "r_seconds": r.seconds, "r_cpu": r.cpu_seconds,
+             "r_curve": np.asarray(r.curve, dtype="<f8").tobytes(),
              "r_at": now, "r_node": node}
             for tid, r, node in results]
     return _changed(session.connection().execute(_RECORD, rows))

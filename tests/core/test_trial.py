@@ -45,6 +45,14 @@ def test_result_fields():
     assert r.curve[-1] == r.total_return / 1000
 
 
+@pytest.mark.parametrize("algorithm", ["catv", "thesis_catv"])
+def test_a_trial_keeps_the_cpu_time_of_its_steps_beside_their_wall_time(algorithm):
+    params = {"alpha_r": 0.05, "epsilon": 0.1, "alpha_theta": 0.01, "alpha_w": 0.01, "lambda_theta": 0.75,
+              "lambda_w": 0.9375, "truncated": False} if algorithm == "thesis_catv" else {}
+    r = core.run_trial("mountaincar", algorithm, params, 20_000, 0, curve_points=7)
+    assert 0 < r.cpu_seconds <= r.seconds * 1.05 + 0.01  # a thread's CPU time cannot outrun its wall time
+
+
 @pytest.mark.parametrize(
     ("env", "algorithm", "params", "name"),
     [

@@ -26,12 +26,13 @@ def client(db_url):
         yield c
 
 
-def finish(client, seconds: float) -> int:
-    """Every pending trial done, each having taken ``seconds`` (nothing runs)."""
+def finish(client, seconds: float, cpu_seconds: float | None = None) -> int:
+    """Every pending trial done, each having taken ``seconds`` (nothing runs), of CPU time
+    ``cpu_seconds`` (none: as a trial stored before the CPU time was kept)."""
     with session_scope(client.sessions) as s:
         claimed = queue.claim_pending_trials(session=s, worker="w", limit=1000, lease_seconds=60)
         queue.record_results(session=s, results=[
-            (c.trial_id, TrialResult(-1.0, 0, np.zeros(2), c.steps, seconds), None) for c in claimed])
+            (c.trial_id, TrialResult(-1.0, 0, np.zeros(2), c.steps, seconds, cpu_seconds), None) for c in claimed])
     return len(claimed)
 
 
@@ -51,6 +52,17 @@ def test_finished_trials_set_the_rate_and_cost_nothing_again(client):
     assert longer["to_run"] == 6
     assert longer["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 4000 * 0.5 / 1000))
     assert client.get("/work", params={"sweeps": f"{first['id']},{longer['id']}"}).json()["to_run"] == 6
+
+
+def test_the_rate_is_learnt_from_cpu_time_where_a_trial_kept_it(client):
+    """A trial that waited for the CPU (wall 0.5 s, CPU 0.125 s) costs its CPU time: on a busy
+    machine the wall time would make the estimate of the next sweep four times too long."""
+    created = client.post("/sweeps", json=SPEC).json()
+    assert finish(client, seconds=0.5, cpu_seconds=0.125) == 6
+    longer = client.post("/sweeps", json={**SPEC, "steps": 4000}).json()
+    assert longer["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 4000 * 0.125 / 1000))
+    trials = client.get(f"/sweeps/{created['id']}/trials").json()["trials"]
+    assert {(t["seconds"], t["cpu_seconds"]) for t in trials} == {(0.5, 0.125)}
 
 
 def test_work_counts_a_trial_shared_by_sweeps_once(client):

@@ -59,10 +59,10 @@ def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():
     costs = CostModel()
     prior = costs.estimate("pendulum", "catv", 1000)
     assert prior == pytest.approx(PRIOR_SETUP + 1000 * PRIOR_PER_STEP[("pendulum", "catv")])
-    costs.observe("pendulum", "catv", 1000, kernel_seconds=0.05, wall_seconds=0.06)
+    costs.observe("pendulum", "catv", 1000, kernel_seconds=0.05, setup_seconds=0.01)
     assert costs.per_step[("pendulum", "catv")] == pytest.approx(5e-5)  # the first is taken as it is
     for _ in range(40):
-        costs.observe("pendulum", "catv", 1000, kernel_seconds=0.01, wall_seconds=0.011)
+        costs.observe("pendulum", "catv", 1000, kernel_seconds=0.01, setup_seconds=0.001)
     assert costs.estimate("pendulum", "catv", 1000) == pytest.approx(0.011, rel=0.01)
     assert costs.estimate("cartpole", "ac", 10) == pytest.approx(costs.setup + 10 * PRIOR_PER_STEP[("cartpole", "ac")])
 
