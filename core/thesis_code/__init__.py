@@ -70,6 +70,11 @@ SWITCHES: dict[str, dict[str, str]] = {
         "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last "
                           "sample",
         "shared_exploration": "the type stream is seeded 0 for every trial (else from the trial's seed)",
+        "shared_range": "both types act on [-1, 1], on mountain car too (else forward [0, 1], backward [-1, 0])",
+        "off_center_mean": "the means start at +-0.5 (else mid-interval)",
+        "absolute_sigma": "sigma in [1/64, 1/4] from 1/8, whatever the type's width (else W/64, W/4, W/8)",
+        "unconfined_types": "with shared_range off: an untruncated sample is not clipped to its type's "
+                            "interval",
         **_CODER_AND_SIMULATORS,
     },
 }
@@ -121,13 +126,12 @@ def build(env: str, agent: str, p: Mapping[str, Any],
     if kind == AC:
         ranges, mu0 = [(-1.0, 1.0)], [0.0]
         sig = [_sigmas(2.0, on["absolute_sigma"], 1 / 2)]
-    elif kind == CATV:
-        ranges = [(-1.0, 1.0)] * 2 if cartpole and on["shared_range"] else [(0.0, 1.0), (-1.0, 0.0)]
-        off_center = cartpole and on["off_center_mean"]
+    else:  # the CATV's cart pole file has the shared range and the means at +-0.5; the DAC's, a copy, everywhere
+        code_file = cartpole or kind == DOUBLE_AC
+        ranges = [(-1.0, 1.0)] * 2 if code_file and on["shared_range"] else [(0.0, 1.0), (-1.0, 0.0)]
+        off_center = code_file and on["off_center_mean"]
         mu0 = [0.5, -0.5] if off_center else [(lo + hi) / 2 for lo, hi in ranges]
         sig = [_sigmas(hi - lo, on["absolute_sigma"], 1 / 4) for lo, hi in ranges]
-    else:
-        ranges, mu0, sig = [(-1.0, 1.0)] * 2, [0.5, -0.5], [(1 / 64, 1 / 4, 1 / 8)] * 2
     bounds = np.array([[lo, hi, s[0], s[1]] for (lo, hi), s in zip(ranges, sig, strict=True)])
     ac = actors(bounds, np.array(mu0), np.array([s[2] for s in sig]), fw, n, p["lambda_theta"], p["alpha_theta"],
                 truncated)
@@ -140,7 +144,7 @@ def build(env: str, agent: str, p: Mapping[str, Any],
         scale=10.0 if kind == AC and cartpole and on["tenfold_action"] else 1.0,
         epsilon=float(p.get("epsilon", 0.0)) if kind == CATV else 0.0, alpha_r=float(p["alpha_r"]),
         average_reward=not (kind == CATV and cartpole and on["no_average_reward"]),
-        confine=kind == CATV and not truncated and not on["unconfined_types"],
+        confine=kind != AC and not truncated and not on["unconfined_types"],
         greedy_nan=kind == CATV and on["greedy_nan"], ties_backward=kind != CATV or on["ties_backward"],
         stale=kind == AC or on["stale_unchosen"], best_bootstrap=not dac or on["best_type_bootstrap"],
         eligibility_at_next=dac and on["eligibility_at_next"], raw_low_reward=dac and on["raw_low_reward"],

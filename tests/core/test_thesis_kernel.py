@@ -41,6 +41,7 @@ CASES += [("cartpole" if name in ON_CARTPOLE else "mountaincar", agent, {name: F
           for agent, names in SWITCHES.items() for name in names]
 CASES += [("cartpole", agent, {"code_tiles": False}) for agent in SWITCHES]  # its coder differs most there
 CASES += [(env, "thesis_catv", {"greedy_nan": False, "ties_backward": False}) for env in ("cartpole", "mountaincar")]
+CASES += [("mountaincar", "thesis_double_ac", {"shared_range": False, "unconfined_types": False})]  # confined halves
 
 
 @pytest.mark.parametrize(("env", "agent", "extra"), CASES,

@@ -474,6 +474,21 @@ CATV_SWITCHES = {
 }
 
 
+def type_actors(total: int, fw: list[float], p: dict, shared_range: bool, off_center: bool,
+                absolute_sigma: bool) -> tuple[list[tuple[float, float]], list[GaussianActor]]:
+    """The multilevel agents' two Gaussian actors (forward, backward) and their intervals: the
+    code's on [-1, 1] both (``shared_range``), from means +-0.5 (``off_center``), sigma in
+    [1/64, 1/4] from 1/8 (``absolute_sigma``); else the halves, mid-interval, W/64, W/4, W/8."""
+    ranges = [(-1.0, 1.0), (-1.0, 1.0)] if shared_range else [(0.0, 1.0), (-1.0, 0.0)]
+    actors = []
+    for (lo, hi), mu_code in zip(ranges, (0.5, -0.5), strict=True):
+        width = hi - lo
+        s_min, s_max, s0 = (1 / 64, 1 / 4, 1 / 8) if absolute_sigma else (width / 64, width / 4, width / 8)
+        actors.append(GaussianActor(total, fw, lo, hi, s_min, s_max, mu_code if off_center else (lo + hi) / 2, s0,
+                                    p["lambda_theta"], p["alpha_theta"], p["truncated"]))
+    return ranges, actors
+
+
 class CodeCatv:
     """``--agent-type 2`` (``multi_gauss_agent``, Algorithm 2 as the code runs it): two critics (also
     the types' values) and two Gaussian actors; both actors learn from every delta, each at the
@@ -491,16 +506,8 @@ class CodeCatv:
         cartpole = problem.name == "cartpole"
         lambda_w = p["lambda_theta"] if cartpole and self.on["shared_decay"] else p["lambda_w"]
         self.critics = [TdCritic(total, fw, lambda_w, p["alpha_w"]) for _ in range(2)]  # forward, backward
-        halves = [(0.0, 1.0), (-1.0, 0.0)]
-        self.ranges = [(-1.0, 1.0), (-1.0, 1.0)] if cartpole and self.on["shared_range"] else halves
-        self.actors = []
-        for (lo, hi), off_center in zip(self.ranges, (0.5, -0.5), strict=True):
-            width = hi - lo
-            s_min, s_max, s0 = (1 / 64, 1 / 4, 1 / 8) if self.on["absolute_sigma"] else (width / 64, width / 4,
-                                                                                           width / 8)
-            mu0 = off_center if cartpole and self.on["off_center_mean"] else (lo + hi) / 2
-            self.actors.append(GaussianActor(total, fw, lo, hi, s_min, s_max, mu0, s0, p["lambda_theta"],
-                                             p["alpha_theta"], p["truncated"]))
+        self.ranges, self.actors = type_actors(total, fw, p, cartpole and self.on["shared_range"],
+                                               cartpole and self.on["off_center_mean"], self.on["absolute_sigma"])
         self.epsilon, self.alpha_r, self.r_bar = p["epsilon"], p["alpha_r"], 0.0
         self.average_reward = not (cartpole and self.on["no_average_reward"])
         self.confine = not p["truncated"] and not self.on["unconfined_types"]
@@ -554,6 +561,10 @@ DAC_SWITCHES = {
     "type_decay_theta": "the type critic's trace decays with lambda_theta (else lambda_w)",
     "stale_unchosen": "the unchosen critic neither decays nor steps, the unchosen actor relearns its last sample",
     "shared_exploration": "the type stream is seeded 0 for every trial (else from the trial's seed)",
+    "shared_range": "both types act on [-1, 1], on mountain car too (else forward [0, 1], backward [-1, 0])",
+    "off_center_mean": "the means start at +-0.5 (else mid-interval)",
+    "absolute_sigma": "sigma in [1/64, 1/4] from 1/8, whatever the type's width (else W/64, W/4, W/8)",
+    "unconfined_types": "with shared_range off: an untruncated sample is not clipped to its type's interval",
     **CODER_AND_SIMULATORS,
 }
 
@@ -578,14 +589,22 @@ class CodeDoubleAc:
         self.w_hat, self.theta_hat = np.zeros(total), np.zeros(2 * total)
         self.z_w, self.z_theta = np.zeros(total), np.zeros(2 * total)
         self.critics = [TdCritic(total, fw, p["lambda_w"], p["alpha_w"]) for _ in range(2)]  # forward, backward
-        self.actors = [GaussianActor(total, fw, -1.0, 1.0, 1 / 64, 1 / 4, mu0, 1 / 8, p["lambda_theta"],
-                                     p["alpha_theta"], p["truncated"]) for mu0 in (0.5, -0.5)]
+        self.ranges, self.actors = type_actors(total, fw, p, self.on["shared_range"], self.on["off_center_mean"],
+                                               self.on["absolute_sigma"])
+        self.confine = not p["truncated"] and not self.on["unconfined_types"]
         self.lam, self.alpha_w_hat, self.alpha_theta_hat = p["lambda_theta"], p["alpha_w_hat"], p["alpha_theta_hat"]
         self.lam_w = p["lambda_theta"] if self.on["type_decay_theta"] else p["lambda_w"]
         self.alpha_r, self.r_bar = p["alpha_r"], 0.0
         self.types = Mt19937(0 if self.on["shared_exploration"] else seed + 1_000_003)
         self.x: list[int] = []
         self.chosen = 1
+
+    def _act(self, rng: Mt19937, x: list[int]) -> float:
+        a = self.actors[self.chosen].act(rng, x)
+        if self.confine:
+            lo, hi = self.ranges[self.chosen]
+            a = min(max(a, lo), hi)
+        return a
 
     def _p_backward(self, x: list[int]) -> float:
         b = sum(self.theta_hat[i] for i in x)
@@ -603,7 +622,7 @@ class CodeDoubleAc:
         for c in self.critics:
             c.x = x
         self.chosen = self._choose(x)
-        return self.actors[self.chosen].act(rng, x)
+        return self._act(rng, x)
 
     def update(self, rng: Mt19937, state: list[float], reward: float, terminal: bool) -> float:
         x = self.coder.active(tuple(state))
@@ -631,7 +650,7 @@ class CodeDoubleAc:
         self.r_bar += self.alpha_r * (delta_hat if self.on["type_level_average"] else delta)
         self.x = x
         self.chosen = self._choose(x)
-        return self.actors[self.chosen].act(rng, x)
+        return self._act(rng, x)
 
 
 def code_trial(env: str, agent: str, p: dict, steps: int, seed: int,

@@ -126,6 +126,30 @@ def test_migration_0003_keeps_the_stored_trials_of_revision_0002_reusable(own_db
     engine.dispose()
 
 
+def test_migration_0005_keeps_the_stored_thesis_double_ac_trials_reusable(own_db_url):
+    """thesis_double_ac trials stored before its four actor switches are found again by the same
+    sweep after the migration; a downgrade refuses a configuration with one of them off."""
+    db_url, engine = own_db_url, make_engine(own_db_url)
+    sessions = make_sessionmaker(engine)
+    spec = {"env": "cartpole", "algorithm": "thesis_double_ac", "steps": 30, "grid": {"alpha_w_hat": [0.01, 0.1]}}
+    first = submit(sessions, seeds=2, **spec)
+    assert len(run_all(sessions)) == 4
+    downgrade(db_url, "0004")
+    with engine.connect() as conn:
+        rows = conn.execute(text("SELECT params FROM config"))
+        stored = [json.loads(p) if isinstance(p, str) else p for (p,) in rows]
+    assert stored and not any("shared_range" in p for p in stored)
+    upgrade(db_url)
+    again = submit(sessions, seeds=2, **spec)
+    assert run_all(sessions) == []
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=again) == queue.progress(session=session, sweep_id=first)
+    submit(sessions, seeds=1, **{**spec, "grid": {"shared_range": [False]}})
+    with pytest.raises(RuntimeError, match="cannot downgrade: 1 thesis_double_ac configurations"):
+        downgrade(db_url, "0004")
+    engine.dispose()
+
+
 def test_a_worker_runs_only_the_trials_of_its_results_version(sessions, monkeypatch):
     submit(sessions, seeds=2)
     monkeypatch.setattr(queue, "RESULTS_VERSION", core.RESULTS_VERSION + 1)
