@@ -104,3 +104,26 @@ def test_a_thesis_code_sweep_is_its_thesis_sweep_run_by_the_codes_agent(sweep_id
     assert code.grid == {names.get(k, k): v for k, v in thesis["grid"].items()}
     assert (code.env, code.steps, code.seeds) == (thesis["env"], thesis["steps"], thesis["seeds"])
     assert len(expand(code, max_trials=10_000)[0]) == EXPECTED[sweep_id][2]
+
+
+ABLATION = sorted((SPECS.parent / "thesis-code-ablation").glob("*.json"))
+
+
+@pytest.mark.parametrize("path", ABLATION, ids=lambda p: p.stem)
+def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
+    """specs/thesis-code-ablation/<cell>-<switch>: the cell's parameters, that switch as the code
+    and off (or, for <cell>-all-off, every switch off); its cell the same in every spec."""
+    from core.thesis_code import SWITCHES
+
+    spec = SweepSpec(**json.loads(path.read_text()))
+    configs, seeds = expand(spec, max_trials=10_000)
+    assert spec.name.startswith(f"{path.stem}: ") and len(seeds) == 30
+    cell, switch = "-".join(path.stem.split("-")[:2]), path.stem.split("-", 2)[2]
+    siblings = [json.loads(p.read_text()) for p in ABLATION if p.stem.startswith(f"{cell}-")]
+    steps = {name: value for name, value in spec.params.items() if name not in SWITCHES[spec.algorithm]}
+    assert all({k: v for k, v in s["params"].items() if k not in SWITCHES[spec.algorithm]} == steps for s in siblings)
+    if switch == "all-off":
+        assert all(not c.params[name] for c in configs for name in SWITCHES[spec.algorithm])
+    else:
+        assert spec.grid == {switch: [True, False]} and [c.params[switch] for c in configs] == [True, False]
+        assert all(c.params[name] for c in configs for name in SWITCHES[spec.algorithm] if name != switch)
