@@ -246,7 +246,7 @@ def cmd_findings(args: argparse.Namespace) -> int:
     if not readme.is_file():
         print(f"mlsweep findings: no {readme}", file=sys.stderr)
         return 2
-    specs = spec_files([specs_folder() / d for d in ("thesis", "extra", "next")])
+    specs = spec_files([specs_folder() / d for d in ("thesis", "extra", "next", "thesis-code-ablation")])
     try:
         text = rewrite(readme, lambda folder, keys: committed_sweeps(results / folder / "mlsweep.db",
                                                                      {k: specs[k] for k in keys}))

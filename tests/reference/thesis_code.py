@@ -489,6 +489,16 @@ def type_actors(total: int, fw: list[float], p: dict, shared_range: bool, off_ce
     return ranges, actors
 
 
+def act_in_type(actors: list[GaussianActor], ranges: list[tuple[float, float]], chosen: int, confine: bool,
+                rng: Mt19937, x: list[int]) -> float:
+    """The chosen type's sample, clipped to its interval if ``confine``."""
+    a = actors[chosen].act(rng, x)
+    if confine:
+        lo, hi = ranges[chosen]
+        a = min(max(a, lo), hi)
+    return a
+
+
 class CodeCatv:
     """``--agent-type 2`` (``multi_gauss_agent``, Algorithm 2 as the code runs it): two critics (also
     the types' values) and two Gaussian actors; both actors learn from every delta, each at the
@@ -526,11 +536,7 @@ class CodeCatv:
         return 0 if forward > backward else 1  # ties backward, as the code's ">"
 
     def _act(self, rng: Mt19937, x: list[int]) -> float:
-        a = self.actors[self.chosen].act(rng, x)
-        if self.confine:
-            lo, hi = self.ranges[self.chosen]
-            a = min(max(a, lo), hi)
-        return a
+        return act_in_type(self.actors, self.ranges, self.chosen, self.confine, rng, x)
 
     def initialize(self, rng: Mt19937, state: list[float]) -> float:
         x = self.coder.active(tuple(state))
@@ -600,11 +606,7 @@ class CodeDoubleAc:
         self.chosen = 1
 
     def _act(self, rng: Mt19937, x: list[int]) -> float:
-        a = self.actors[self.chosen].act(rng, x)
-        if self.confine:
-            lo, hi = self.ranges[self.chosen]
-            a = min(max(a, lo), hi)
-        return a
+        return act_in_type(self.actors, self.ranges, self.chosen, self.confine, rng, x)
 
     def _p_backward(self, x: list[int]) -> float:
         b = sum(self.theta_hat[i] for i in x)
