@@ -119,11 +119,13 @@ def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     configs, seeds = expand(spec, max_trials=10_000)
     assert spec.name.startswith(f"{path.stem}: ") and len(seeds) == 30
     cell, switch = "-".join(path.stem.split("-")[:2]), path.stem.split("-", 2)[2]
+    # the departures: the agent's switches, and mountain car's fixed start
+    toggles = set(SWITCHES[spec.algorithm]) | ({"fixed_start"} if spec.env == "mountaincar" else set())
     siblings = [json.loads(p.read_text()) for p in ABLATION if p.stem.startswith(f"{cell}-")]
-    steps = {name: value for name, value in spec.params.items() if name not in SWITCHES[spec.algorithm]}
-    assert all({k: v for k, v in s["params"].items() if k not in SWITCHES[spec.algorithm]} == steps for s in siblings)
+    steps = {name: value for name, value in spec.params.items() if name not in toggles}
+    assert all({k: v for k, v in s["params"].items() if k not in toggles} == steps for s in siblings)
     if switch == "all-off":
-        assert all(not c.params[name] for c in configs for name in SWITCHES[spec.algorithm])
+        assert all(not c.params[name] for c in configs for name in toggles)
     else:
         assert spec.grid == {switch: [True, False]} and [c.params[switch] for c in configs] == [True, False]
-        assert all(c.params[name] for c in configs for name in SWITCHES[spec.algorithm] if name != switch)
+        assert all(c.params[name] for c in configs for name in toggles if name != switch)
