@@ -112,7 +112,8 @@ ABLATION = sorted((SPECS.parent / "thesis-code-ablation").glob("*.json"))
 @pytest.mark.parametrize("path", ABLATION, ids=lambda p: p.stem)
 def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     """specs/thesis-code-ablation/<cell>-<switch>: the cell's parameters, that switch as the code
-    and off (or, for <cell>-all-off, every switch off); its cell the same in every spec."""
+    and off, or (cells ``*on``) every other switch off and that one off and on; <cell>-all-off
+    every switch off; its cell the same in every spec."""
     from core.thesis_code import SWITCHES
 
     spec = SweepSpec(**json.loads(path.read_text()))
@@ -126,6 +127,8 @@ def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     assert all({k: v for k, v in s["params"].items() if k not in toggles} == steps for s in siblings)
     if switch == "all-off":
         assert all(not c.params[name] for c in configs for name in toggles)
-    else:
-        assert spec.grid == {switch: [True, False]} and [c.params[switch] for c in configs] == [True, False]
-        assert all(c.params[name] for c in configs for name in toggles if name != switch)
+    else:  # off alone from the code (True, False), or on alone from every switch off (False, True)
+        code_first = spec.grid == {switch: [True, False]}
+        assert code_first or spec.grid == {switch: [False, True]}
+        assert [c.params[switch] for c in configs] == spec.grid[switch]
+        assert all(c.params[name] == code_first for c in configs for name in toggles if name != switch)

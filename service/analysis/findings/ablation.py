@@ -1,60 +1,115 @@
 """What made the thesis' numbers (``thesis-code-ablation/``): an agent of the thesis' code at a
 cell that carries one of its findings, each of its departures from the text turned off alone
-(``specs/thesis-code-ablation/<cell>-<switch>``: the switch as the code and off), and every one
-off (``<cell>-all-off``: the correct agent, statistically). Each departure's effect is read by the
-sweep's own test of its two configurations, Holm-adjusted over the cell's departures."""
+(``specs/thesis-code-ablation/<cell>-<switch>``: the switch as the code and off), each turned on
+alone from every switch off (``<cell>on-<switch>``), and every one off (``<cell>-all-off``: the
+correct agent, statistically). Each departure's effect is read by the sweep's own test of its two
+configurations, Holm-adjusted over the cell's departures."""
+
+from typing import Any
 
 from core import stats
 from service.analysis.findings.measures import Measured, num, p, table
 from service.analysis.findings.source import Block, Load
-from service.analysis.report import SweepData
 
 FOLDER = "thesis-code-ablation"
-HEADER = ["departure off alone", "as the code (mean ± se)", "off alone (mean ± se)", "change", "test, p",
-          "Holm over the cell's departures", "towards every switch off"]
 
 
-def _effect(data: SweepData, switch: str) -> tuple[dict, dict, dict]:
-    """(as the code, off, their test) of one switch's sweep."""
-    m = Measured(data)
-    code, off = m.one(**{switch: True}), m.one(**{switch: False})
-    [row] = m.pairs({switch: True}, {switch: False})
-    return code, off, row
+def _shown(config: dict[str, Any], digits: int) -> str:
+    return f"{num(config['mean'], digits)} ± {num(config['se'], digits)}"
 
 
-def departures(cell: str, switches: list[str], digits: int = 1) -> Block:
-    """The ablation table of one cell (its sweeps ``<cell>-<switch>`` and ``<cell>-all-off``)."""
+def alone(cell: str, switches: list[str], base: bool, digits: int = 1) -> Block:
+    """The ablation table of one cell: each switch turned from ``base`` alone (``base`` True: off
+    alone from the code, sweeps ``<cell>-<switch>``; False: on alone from every switch off, sweeps
+    ``<cell>on-<switch>``), read by each sweep's own test, Holm-adjusted over the cell's switches;
+    the lead sets the code (``<cell>-<switch>``'s) beside every switch off (``<cell>-all-off``)."""
+    turned, start_name, name_alone = ("off", "as the code", "off alone") if base else \
+        ("on", "every switch off", "on alone")
+
     def block(load: Load) -> str:
-        data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
-        every_off = Measured(data[f"{cell}-all-off"]).one()
-        effects = {s: _effect(data[f"{cell}-{s}"], s) for s in switches}
-        holm = dict(zip(switches, stats.holm([effects[s][2]["p_value"] for s in switches]), strict=True))
-        code = Measured(data[f"{cell}-{switches[0]}"]).one(**{switches[0]: True})
+        code, every_off, effects, holm = _read(load, cell, switches, base)
+        goal = code if not base else every_off  # where turning a switch would lead, were it the whole story
         rows, moved = [], []
         for s in sorted(switches, key=lambda s: -abs(effects[s][1]["mean"] - effects[s][0]["mean"])):
             a, b, row = effects[s]
             change = b["mean"] - a["mean"]
-            towards = (every_off["mean"] - a["mean"]) * change > 0
+            towards = (goal["mean"] - a["mean"]) * change > 0
             adjusted = holm[s]
             if adjusted is not None and adjusted < 0.05:
-                moved.append((s, change, towards))
+                moved.append(f"`{s}` by {num(change, digits)}")
             rows.append([f"`{s}`", _shown(a, digits), _shown(b, digits), num(change, digits),
                          f"{row['test']}, {p(row['p_value'])}", p(adjusted), "yes" if towards else "no"])
         lead = (f"As the code (every switch on): {_shown(code, digits)}; every switch off (the correct agent, "
-                f"statistically): {_shown(every_off, digits)}. Off alone, {len(moved)} of {len(switches)} "
-                f"departures change it significantly (Holm, p < 0.05): "
-                + ("; ".join(f"`{s}` by {num(c, digits)} ({'towards' if t else 'away from'} every switch off)"
-                             for s, c, t in moved) or "none") + ".")
-        return "\n".join([lead, "", table(HEADER, rows)])
+                f"statistically): {_shown(every_off, digits)}. Each switch turned {turned} alone ({start_name} "
+                f"otherwise): {len(moved)} of {len(switches)} change the mean significantly (Holm over the "
+                f"{len(switches)}, p < 0.05): {'; '.join(moved) or 'none'}.")
+        header = ["departure", f"{start_name} (mean ± se)", f"{name_alone} (mean ± se)", "change", "test, p",
+                  "Holm", f"towards {'every switch off' if base else 'the code'}"]
+        return "\n".join([lead, "", table(header, rows)])
     return block
 
 
-def _shown(config: dict, digits: int) -> str:
-    return f"{num(config['mean'], digits)} ± {num(config['se'], digits)}"
+Effect = tuple[dict[str, Any], dict[str, Any], dict[str, Any]]  # (before, after, their test)
+
+
+def _read(load: Load, cell: str, switches: list[str], base: bool) -> tuple[dict[str, Any], dict[str, Any],
+                                                                           dict[str, Effect], dict[str, float | None]]:
+    """(as the code, every switch off, each switch's effect, its Holm-adjusted p) of a cell."""
+    prefix = cell if base else f"{cell}on"
+    data = load(FOLDER, [f"{prefix}-{s}" for s in switches] + [f"{cell}-all-off", f"{cell}-{switches[0]}"])
+    code = Measured(data[f"{cell}-{switches[0]}"]).one(**{switches[0]: True})
+    every_off = Measured(data[f"{cell}-all-off"]).one()
+    effects = {}
+    for s in switches:
+        m = Measured(data[f"{prefix}-{s}"])
+        [row] = m.pairs({s: base}, {s: not base})
+        effects[s] = (m.one(**{s: base}), m.one(**{s: not base}), row)
+    holm = dict(zip(switches, stats.holm([effects[s][2]["p_value"] for s in switches]), strict=True))
+    return code, every_off, effects, holm
+
+
+def _makers(load: Load, cell: str, switches: list[str], base: bool, digits: int) -> str:
+    """The switches whose turning alone moves the cell significantly towards the other end (off
+    alone: towards every switch off; on alone: towards the code), with their evidence."""
+    code, every_off, effects, holm = _read(load, cell, switches, base)
+    goal = every_off if base else code
+    out = []
+    for s in sorted(switches, key=lambda s: -abs(effects[s][1]["mean"] - effects[s][0]["mean"])):
+        a, b, row = effects[s]
+        adjusted = holm[s]
+        if adjusted is not None and adjusted < 0.05 and (goal["mean"] - a["mean"]) * (b["mean"] - a["mean"]) > 0:
+            out.append(f"`{s}` ({_shown(a, digits)} → {_shown(b, digits)}, Holm p = {p(adjusted)})")
+    return "; ".join(out) or "none"
+
+
+def summary(findings: list[tuple[str, str, str, list[str], list[str]]], digits: int = 1) -> Block:
+    """The table finding → departures that make it → evidence: for each (finding, what a correct
+    agent finds, cell, the switches turned off alone, those turned on alone), the code and every
+    switch off at the cell, the departures whose removal alone moves it towards every switch off,
+    and those that alone move every switch off towards the code."""
+    def block(load: Load) -> str:
+        rows = []
+        for finding, correct, cell, off, on in findings:
+            code, every_off, _, _ = _read(load, cell, off, True)
+            rows.append([finding, correct, f"{_shown(code, digits)} / {_shown(every_off, digits)}",
+                         _makers(load, cell, off, True, digits), _makers(load, cell, on, False, digits)])
+        return table(["thesis' finding", "correct agents", "the code's agent at the cell: as the code / every "
+                      "switch off", "off alone, moves it towards every switch off", "on alone (every other off), "
+                      "moves it towards the code"], rows)
+    return block
 
 
 CARTPOLE_DAC = ["terminal_value_zero", "type_level_average", "raw_low_reward", "best_type_bootstrap",
                 "eligibility_at_next", "type_decay_theta", "stale_unchosen", "shared_exploration", "shared_range",
-                "off_center_mean", "absolute_sigma", "code_tiles", "rounded_angle"]
+                "off_center_mean", "absolute_sigma", "unconfined_types", "code_tiles", "rounded_angle"]
 
-BLOCKS: dict[str, Block] = {"ablation-cartpole-dac": departures("cp-dac", CARTPOLE_DAC)}
+CARTPOLE_DAC_OFF = [s for s in CARTPOLE_DAC if s != "unconfined_types"]  # moot with the code's shared range
+
+BLOCKS: dict[str, Block] = {
+    "ablation-summary": summary([
+        ("Cart pole (fig. 4.9, ch. 5): the double actor-critic beats single-level at the thesis' settings",
+         "at the thesis' type-level settings the double actor-critic stays near the untrained policy; "
+         "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC)]),
+    "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
+    "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
+}
