@@ -18,7 +18,7 @@ from service.analysis.report import SweepData, fetch
 from service.settings import Settings
 from service.store import costs, pages, queue, results
 from service.store.engine import Store, is_sqlite
-from service.store.migrate import upgrade
+from service.store.migrate import head, revision_of, upgrade
 from service.store.models import Sweep
 from service.store.specs import SweepSpec, expand
 from worker.dispatcher import dispatching
@@ -83,6 +83,10 @@ def committed_sweeps(db: Path, specs: dict[str, Path]) -> dict[str, SweepData]:
     if not db.is_file():
         raise LookupError(f"no database {db}")
     with closing(Store.open(f"sqlite:///{db}", pool_size=1)) as store:
+        at, newest = revision_of(store.engine), head()
+        if at != newest:  # read as it is, an older schema would fail on the first missing column
+            raise LookupError(f"{db} is at revision {at}, this code's is {newest}: upgrade it first "
+                              f"(mlsweep reproduce --out {db.parent} does, or service.store.migrate.upgrade)")
         reader = LocalService(store, Settings(db=f"sqlite:///{db}"))
         with store.read() as session:
             stored = [(s.id, s.spec) for s in session.scalars(select(Sweep).order_by(Sweep.id))]

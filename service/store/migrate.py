@@ -7,7 +7,9 @@ this module.
 
 from pathlib import Path
 
+import sqlalchemy as sa
 from alembic.config import Config
+from alembic.script import ScriptDirectory
 
 from alembic import command
 
@@ -25,6 +27,19 @@ def alembic_config(url: str) -> Config:
     cfg.attributes["url"] = url
     cfg.attributes["configure_logger"] = False
     return cfg
+
+
+def head() -> str:
+    """The newest revision of the migrations."""
+    return str(ScriptDirectory.from_config(alembic_config("")).get_current_head())
+
+
+def revision_of(engine: sa.Engine) -> str | None:
+    """The revision a database is at (none: never migrated)."""
+    with engine.connect() as conn:
+        if not sa.inspect(conn).has_table("alembic_version"):
+            return None
+        return conn.execute(sa.text("SELECT version_num FROM alembic_version")).scalar()
 
 
 def upgrade(url: str, revision: str = "head") -> None:

@@ -9,7 +9,9 @@ import pytest
 
 from service.analysis.findings import BLOCKS
 from service.analysis.findings.measures import num, p, setting, span, value
+from service.cli.local import committed_sweeps
 from service.cli.main import main
+from service.store.migrate import downgrade, head
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
 
@@ -53,6 +55,14 @@ def test_an_unknown_block_or_a_missing_database_is_a_clear_error(results, capsys
     (results / "cartpole" / "mlsweep.db").unlink()
     assert main(["findings", "--results", str(results), "--check"]) == 2
     assert "no database" in capsys.readouterr().err
+
+
+def test_a_database_behind_the_migrations_is_named_not_misread(tmp_path):
+    older = tmp_path / "mlsweep.db"
+    shutil.copy(RESULTS / "cartpole" / "mlsweep.db", older)
+    downgrade(f"sqlite:///{older}", "0003")
+    with pytest.raises(LookupError, match=f"is at revision 0003, this code's is {head()}: upgrade it first"):
+        committed_sweeps(older, {})
 
 
 def test_the_prose_formats_numbers_as_written():
