@@ -9,6 +9,7 @@ Ray, while it is open.
 import json
 from collections.abc import Callable, Iterator
 from contextlib import closing, contextmanager
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -79,9 +80,19 @@ def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService
 
 def committed_sweeps(db: Path, specs: dict[str, Path]) -> dict[str, SweepData]:
     """The newest sweep of each spec in a results database, read without running anything
-    (``mlsweep findings``: the committed databases are the findings' data)."""
+    (``mlsweep findings``: the committed databases are the findings' data). Read once per
+    process while the file and the specs stay as they are (the tests run findings many times)."""
     if not db.is_file():
         raise LookupError(f"no database {db}")
+    real = db.resolve()
+    stat = real.stat()
+    wanted = tuple(sorted((key, str(path), path.read_text()) for key, path in specs.items()))
+    return dict(_read_committed(real, stat.st_mtime_ns, stat.st_size, wanted))
+
+
+@cache
+def _read_committed(db: Path, mtime_ns: int, size: int,
+                    specs: tuple[tuple[str, str, str], ...]) -> dict[str, SweepData]:
     with closing(Store.open(f"sqlite:///{db}", pool_size=1)) as store:
         at, newest = revision_of(store.engine), head()
         if at != newest:  # read as it is, an older schema would fail on the first missing column
@@ -91,8 +102,8 @@ def committed_sweeps(db: Path, specs: dict[str, Path]) -> dict[str, SweepData]:
         with store.read() as session:
             stored = [(s.id, s.spec) for s in session.scalars(select(Sweep).order_by(Sweep.id))]
         out = {}
-        for key, path in specs.items():
-            wanted = SweepSpec(**json.loads(path.read_text())).model_dump(mode="json")
+        for key, path, text in specs:
+            wanted = SweepSpec(**json.loads(text)).model_dump(mode="json")
             ids = [sid for sid, spec in stored if spec == wanted]
             if not ids:
                 raise LookupError(f"{db} has no sweep of {path}")
