@@ -9,7 +9,10 @@ about 90 atomic operations per step, a third of its time.  So these loops are co
 NumPy's error model -- the same results wherever the divisor is not zero, and every divisor
 here is a count or a validated parameter (a ring size, a number of offsets or of types) --
 and written with one return, views made outside branches, and callees that take arrays
-inlined (``inlined``).  ``bench/count_core.py`` counts the operations per step.
+inlined (``inlined``) -- by numba, not left to LLVM, whose choice depends on the CPU (on an
+AMD znver3 it kept four small helpers of ``core.traces`` as calls, which brought the counting
+back). A field of a NamedTuple of arrays first read inside a branch counts too: read them at
+the top (``core/thesis_code/learners.py``).  ``bench/count_core.py`` counts the operations per step.
 """
 
 from numba import njit
