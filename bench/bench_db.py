@@ -82,9 +82,9 @@ def bench(url: str, label: str) -> None:
 
     def record(batch: list[queue.ClaimedTrial]) -> None:
         with session_scope(sessions) as session:  # as the dispatcher's _record: results, then the status
-            for c in batch:
-                queue.record_result(session=session, trial_id=c.trial_id,
-                                    result=TrialResult(-float(c.seed), c.seed % 7, curve, SPEC.steps, 0.01))
+            queue.record_results(session=session, results=[
+                (c.trial_id, TrialResult(-float(c.seed), c.seed % 7, curve, SPEC.steps, 0.01, 0.01), "node")
+                for c in batch])
             queue.refresh_sweep_status(session=session, sweep_id=sweep_id)
 
     times = [timed(lambda k=k: record(claimed[k * BATCH:(k + 1) * BATCH]))[1] for k in range(10)]
@@ -92,6 +92,10 @@ def bench(url: str, label: str) -> None:
     with session_scope(sessions) as session:  # pretend every other trial ran
         session.execute(update(Trial).where(Trial.status != TrialStatus.done).values(
             status=TrialStatus.done, total_return=-(Trial.id % 97), events=Trial.id % 97))
+        if url.startswith("postgresql"):
+            # a million results arrive over hours, not in one statement, and autovacuum's ANALYZE
+            # follows them; without it the planner, still counting no done trial, joins by index
+            session.execute(text("ANALYZE trial"))
 
     def summary() -> int:
         with session_scope(sessions) as session:

@@ -110,6 +110,32 @@ def summarize(values: Sequence[float] | np.ndarray) -> Summary:
     return Summary(n, mean, sd, sd / math.sqrt(n))
 
 
+def summarize_runs(values: np.ndarray, starts: np.ndarray) -> list[Summary]:
+    """``summarize`` of each run ``values[starts[i]:starts[i + 1]]`` (the last to the end),
+    in one pass over the array: a sweep's ten thousand configurations are not ten thousand
+    calls. Each run must be non-empty."""
+    x = np.asarray(values, dtype=np.float64)
+    starts = np.asarray(starts, dtype=np.intp)
+    if len(starts) == 0:
+        return []
+    n = np.diff(np.append(starts, len(x)))
+    bad = np.add.reduceat((~np.isfinite(x)).astype(np.int64), starts)
+    clean = np.where(np.isfinite(x), x, 0.0)
+    mean = np.add.reduceat(clean, starts) / n
+    deviation = clean - np.repeat(mean, n)  # two passes, as np.std: no cancellation
+    var = np.add.reduceat(deviation * deviation, starts) / np.maximum(n - 1, 1)
+    out = []
+    for k, m, v, b in zip(n.tolist(), mean.tolist(), var.tolist(), bad.tolist(), strict=True):
+        if b:
+            out.append(Summary(k, None, None, None, b))
+        elif k < 2:
+            out.append(Summary(k, m, None, None))
+        else:
+            sd = math.sqrt(v)
+            out.append(Summary(k, m, sd, sd / math.sqrt(k)))
+    return out
+
+
 def _finite(p: float) -> bool:
     return bool(np.isfinite(p))
 

@@ -89,7 +89,7 @@ def driver_rows(session: Session, query: Select[Any]) -> list[tuple[Any, ...]]:
     SQLAlchemy's Row objects and type processing cost three times the query itself. Only for
     queries whose values need no conversion (numbers; strings given as plain ``str``)."""
     connection = session.connection()
-    compiled = query.compile(dialect=connection.dialect)
+    compiled = query.compile(dialect=connection.dialect, compile_kwargs={"render_postcompile": True})  # IN lists
     params: Any = compiled.construct_params()
     if compiled.positional:
         params = tuple(params[name] for name in compiled.positiontup or ())

@@ -4,7 +4,9 @@ A *configuration* is one fully resolved point of a grid (env, algorithm, every
 parameter, steps, curve points), identified by a content hash; a *trial* is a
 configuration with one seed, stored once: ``(config_id, seed)`` is unique, so a
 sweep that overlaps earlier work (the same grid with more seeds, say) reuses the
-finished trials.  A sweep links to its trials through ``sweep_trial``.
+finished trials.  A sweep links to its trials through ``sweep_trial``.  Trials and their
+memberships carry no foreign keys (migration 0006): only ``enqueue_sweep`` writes them, with
+their parents, and nothing is ever deleted.
 """
 
 from datetime import UTC, datetime
@@ -23,6 +25,7 @@ from sqlalchemy import (
     String,
     Text,
     UniqueConstraint,
+    text,
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 
@@ -112,10 +115,13 @@ class Trial(Base):
     __table_args__ = (
         UniqueConstraint("config_id", "seed", name="uq_trial_config_id_seed"),
         Index("ix_trial_status_id", "status", "id"),
+        # what a claim reads, oldest first (migration 0006)
+        Index("ix_trial_pending", "id", postgresql_where=text("status = 'pending'"),
+              sqlite_where=text("status = 'pending'")),
     )
 
     id: Mapped[int] = mapped_column(primary_key=True)
-    config_id: Mapped[int] = mapped_column(ForeignKey("config.id"))
+    config_id: Mapped[int] = mapped_column()  # config.id, unchecked (migration 0006)
     seed: Mapped[int] = mapped_column(Integer)
     status: Mapped[str] = mapped_column(String(16), default=TrialStatus.pending)
     attempts: Mapped[int] = mapped_column(Integer, default=0)
@@ -131,11 +137,12 @@ class Trial(Base):
     curve: Mapped[bytes | None] = mapped_column(LargeBinary)  # float64 little-endian, one per point
     error: Mapped[str | None] = mapped_column(Text)
 
-    config: Mapped[Config] = relationship()
+    config: Mapped[Config] = relationship(primaryjoin="foreign(Trial.config_id) == Config.id")
 
 
 class SweepTrial(Base):
     __tablename__ = "sweep_trial"
 
-    sweep_id: Mapped[int] = mapped_column(ForeignKey("sweep.id", ondelete="CASCADE"), primary_key=True)
-    trial_id: Mapped[int] = mapped_column(ForeignKey("trial.id"), primary_key=True, index=True)
+    # sweep.id and trial.id, unchecked (migration 0006: a million key checks were 40 % of an enqueue)
+    sweep_id: Mapped[int] = mapped_column(primary_key=True)
+    trial_id: Mapped[int] = mapped_column(primary_key=True, index=True)

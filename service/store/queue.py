@@ -41,6 +41,8 @@ CHUNK = 5000
 SEED_CHUNK = 400
 ANALYZE_AFTER = 50_000  # trials enqueued at once after which PostgreSQL's statistics are renewed
 
+_TRIALS = cast(Table, Trial.__table__)
+
 
 @dataclass(frozen=True)
 class ClaimedTrial:
@@ -87,12 +89,14 @@ def enqueue_sweep(
     session.execute(insert(SweepConfig), [{"sweep_id": sweep.id, "config_id": cid, "position": p}
                                           for p, cid in enumerate(config_ids)])
     # every (configuration, seed) made by the database itself, SEED_CHUNK seeds a statement (SQLite
-    # joins at most 500 selects in one union): rows sent one by one took 48 s for a million on PostgreSQL
+    # joins at most 500 selects in one union): rows sent one by one took 48 s for a million on PostgreSQL.
+    # In grid order, so that a configuration's trials lie together: a claim (oldest first) reads a
+    # few configurations and pages, not one of each per trial
     for i in range(0, len(seeds), SEED_CHUNK):
         some = union_all(*(select(literal(s).label("seed")) for s in seeds[i : i + SEED_CHUNK])).cte("seeds")
         pairs = (select(SweepConfig.config_id, some.c.seed, literal(TrialStatus.pending.value), literal(0))
                  .select_from(SweepConfig).join(some, true())  # every configuration with every seed
-                 .where(SweepConfig.sweep_id == sweep.id))
+                 .where(SweepConfig.sweep_id == sweep.id).order_by(SweepConfig.position, some.c.seed))
         session.execute(_insert(session, Trial).from_select(["config_id", "seed", "status", "attempts"], pairs)
                         .on_conflict_do_nothing(index_elements=["config_id", "seed"]))
     seed_filter = _seed_filter(seeds)
@@ -127,22 +131,27 @@ def claim_pending_trials(
     numbers that the configuration's hash does not stand for.
     """
     now = now or utcnow()
-    candidates = (select(Trial.id).join(Config, Config.id == Trial.config_id)
-                  .where(Trial.status == TrialStatus.pending, Config.results_version == RESULTS_VERSION)
-                  .order_by(Trial.id).limit(limit).with_for_update(of=Trial, skip_locked=True))
-    claimed = session.execute(
-        update(Trial).where(Trial.id.in_(candidates.scalar_subquery()))
-        .values(status=TrialStatus.running, worker=worker, attempts=Trial.attempts + 1, started_at=now,
+    trials = _TRIALS.c
+    candidates = (select(trials.id).join(Config, Config.id == trials.config_id)
+                  .where(trials.status == TrialStatus.pending, Config.results_version == RESULTS_VERSION)
+                  .order_by(trials.id).limit(limit).with_for_update(of=_TRIALS, skip_locked=True))
+    # on the table, not the ORM: its bookkeeping of the updated rows was a third of a claim's time
+    connection = session.connection()
+    claimed = connection.execute(
+        update(_TRIALS).where(trials.id.in_(candidates.scalar_subquery()))
+        .values(status=TrialStatus.running, worker=worker, attempts=trials.attempts + 1, started_at=now,
                 lease_expires_at=now + timedelta(seconds=lease_seconds), error=None)
-        .returning(Trial.id, Trial.config_id, Trial.seed)
-    ).all()
+        .returning(trials.id, trials.config_id, trials.seed)
+    ).tuples().all()
     if not claimed:
         return []
-    configs = {c.id: c for c in session.scalars(select(Config).where(Config.id.in_({r.config_id for r in claimed})))}
+    configs = {c.id: c for c in connection.execute(
+        select(Config.id, Config.env, Config.algorithm, Config.params, Config.steps, Config.curve_points)
+        .where(Config.id.in_({config_id for _, config_id, _ in claimed})))}
     out = []
-    for r in sorted(claimed, key=lambda r: r.id):
-        c = configs[r.config_id]
-        out.append(ClaimedTrial(r.id, r.config_id, r.seed, c.env, c.algorithm, c.params, c.steps, c.curve_points))
+    for trial_id, config_id, seed in sorted(claimed):
+        c = configs[config_id]
+        out.append(ClaimedTrial(trial_id, config_id, seed, c.env, c.algorithm, c.params, c.steps, c.curve_points))
     return out
 
 
@@ -172,7 +181,6 @@ def record_result(
     return record_results(session=session, results=[(trial_id, result, node_id)]) == 1
 
 
-_TRIALS = cast(Table, Trial.__table__)
 _RECORD = (update(_TRIALS).where(_TRIALS.c.id == bindparam("trial_id"), _TRIALS.c.status != TrialStatus.done)
            .values(status=TrialStatus.done, total_return=bindparam("r_return"), events=bindparam("r_events"),
                    seconds=bindparam("r_seconds"), cpu_seconds=bindparam("r_cpu"), curve=bindparam("r_curve"),

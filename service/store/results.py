@@ -1,12 +1,14 @@
 """Result queries for the endpoints: per-configuration summaries, significance tables
 (within a sweep and between two), best configurations, learning curves."""
 
+import math
+from collections.abc import Collection
 from dataclasses import asdict, dataclass
 from itertools import combinations
 from typing import Any
 
 import numpy as np
-from sqlalchemy import select
+from sqlalchemy import Float, and_, cast, func, select
 from sqlalchemy.orm import Session
 
 from core import stats
@@ -23,37 +25,111 @@ class ConfigSamples:
     events: np.ndarray
 
 
+@dataclass(frozen=True)
+class DoneRuns:
+    """A sweep's done trials as flat arrays sorted by (configuration, seed): the run of
+    configuration ``ids[k]`` is rows ``starts[k]`` up to ``starts[k + 1]``."""
+
+    ids: np.ndarray
+    starts: np.ndarray
+    returns: np.ndarray
+    events: np.ndarray
+
+    def by_config(self) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+        if len(self.ids) == 0:
+            return {}
+        cuts = self.starts[1:]
+        return {int(cid): (r, e) for cid, r, e in
+                zip(self.ids, np.split(self.returns, cuts), np.split(self.events, cuts), strict=True)}
+
+
+def _configs(session: Session, sweep_id: int) -> list[tuple[int, dict[str, Any]]]:
+    """The sweep's configurations (id, parameters) in grid order."""
+    return [(cid, params) for cid, params in session.execute(
+        select(Config.id, Config.params).join(SweepConfig, SweepConfig.config_id == Config.id)
+        .where(SweepConfig.sweep_id == sweep_id).order_by(SweepConfig.position)).tuples()]
+
+
+def _done(sweep_id: int) -> Any:
+    return and_(SweepTrial.trial_id == Trial.id, SweepTrial.sweep_id == sweep_id,
+                Trial.status == TrialStatus.done.value)
+
+
+def done_runs(*, session: Session, sweep_id: int, configs: Collection[int] | None = None) -> DoneRuns:
+    """The sweep's done trials' returns and events (of ``configs`` among its configurations),
+    sorted here rather than by the database (its ORDER BY was half of the time of reading a million)."""
+    query = select(Trial.config_id, Trial.seed, Trial.total_return, Trial.events).where(_done(sweep_id))
+    if configs is not None:
+        query = query.where(Trial.config_id.in_(list(configs)))
+    rows = driver_rows(session, query)
+    if not rows:
+        empty = np.empty(0)
+        return DoneRuns(np.empty(0, dtype=np.int64), np.empty(0, dtype=np.intp), empty, empty)
+    table = np.array(rows, dtype=float)  # a diverged run's none becomes NaN
+    table = table[np.lexsort((table[:, 1], table[:, 0]))]
+    ids = table[:, 0].astype(np.int64)
+    starts = np.flatnonzero(np.diff(ids, prepend=ids[0] - 1))
+    return DoneRuns(ids[starts], starts, table[:, 2], table[:, 3])
+
+
 def sweep_samples(*, session: Session, sweep_id: int) -> list[ConfigSamples]:
     """Every configuration of the sweep (grid order) with its done trials' returns and events."""
-    configs = session.execute(
-        select(Config.id, Config.params).join(SweepConfig, SweepConfig.config_id == Config.id)
-        .where(SweepConfig.sweep_id == sweep_id).order_by(SweepConfig.position)).all()
-    rows = driver_rows(session, select(Trial.config_id, Trial.total_return, Trial.events)
-                       .join(SweepTrial, SweepTrial.trial_id == Trial.id)
-                       .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done.value)
-                       .order_by(Trial.config_id, Trial.seed))
+    return _samples(_configs(session, sweep_id), done_runs(session=session, sweep_id=sweep_id))
+
+
+def _samples(configs: list[tuple[int, dict[str, Any]]], runs: DoneRuns) -> list[ConfigSamples]:
     empty = np.empty(0)
-    by_config: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-    if rows:
-        ids, returns, events = np.array(rows, dtype=float).T
-        starts = np.flatnonzero(np.diff(ids, prepend=ids[0] - 1))  # the rows come sorted by configuration
-        for cid, r, e in zip(ids[starts], np.split(returns, starts[1:]), np.split(events, starts[1:]), strict=True):
-            by_config[int(cid)] = (r, e)
+    by_config = runs.by_config()
     return [ConfigSamples(cid, params, *by_config.get(cid, (empty, empty))) for cid, params in configs]
 
 
 def summarize(samples: list[ConfigSamples]) -> list[dict[str, Any]]:
     """Each configuration's n, mean, sd and standard error of its returns, and of its events."""
-    out = []
-    for s in samples:
-        r, e = stats.summarize(s.returns), stats.summarize(s.events)
-        out.append({"config_id": s.config_id, "params": s.params, "n": r.n, "mean": r.mean, "sd": r.sd,
-                    "se": r.se, "diverged": r.diverged, "events_mean": e.mean, "events_se": e.se})
-    return out
+    return [_summary(s.config_id, s.params, stats.summarize(s.returns), stats.summarize(s.events)) for s in samples]
+
+
+def _summary(config_id: int, params: dict[str, Any], r: stats.Summary, e: stats.Summary) -> dict[str, Any]:
+    return {"config_id": config_id, "params": params, "n": r.n, "mean": r.mean, "sd": r.sd,
+            "se": r.se, "diverged": r.diverged, "events_mean": e.mean, "events_se": e.se}
+
+
+def _run_summaries(runs: DoneRuns) -> dict[int, tuple[stats.Summary, stats.Summary]]:
+    """Each configuration's summaries of returns and events, all in one pass."""
+    r = stats.summarize_runs(runs.returns, runs.starts)
+    e = stats.summarize_runs(runs.events, runs.starts)
+    return dict(zip(runs.ids.tolist(), zip(r, e, strict=True), strict=True))
+
+
+def _database_summaries(session: Session, sweep_id: int) -> dict[int, tuple[stats.Summary, stats.Summary]]:
+    """``_run_summaries`` computed by PostgreSQL, whose ``stddev_samp`` is accurate (Youngs and
+    Cramer's updates, not a sum of squares): ten thousand rows sent instead of a million. A
+    diverged run's return is none, so the count of returns falls short of the count of runs."""
+    events = cast(Trial.events, Float)
+    rows = driver_rows(session, select(
+        Trial.config_id, func.count(), func.count(Trial.total_return), func.avg(Trial.total_return),
+        func.stddev_samp(Trial.total_return), func.avg(events), func.stddev_samp(events))
+        .where(_done(sweep_id)).group_by(Trial.config_id))
+
+    def summary(n: int, mean: float, sd: float | None, bad: int = 0) -> stats.Summary:
+        if bad:
+            return stats.Summary(n, None, None, None, bad)
+        return stats.Summary(n, mean, sd, None if sd is None else sd / math.sqrt(n))
+
+    return {cid: (summary(n, r_mean, r_sd, n - finite), summary(n, e_mean, e_sd))
+            for cid, n, finite, r_mean, r_sd, e_mean, e_sd in rows}
+
+
+def _summaries_by_config(session: Session, sweep_id: int) -> dict[int, tuple[stats.Summary, stats.Summary]]:
+    if session.get_bind().dialect.name == "postgresql":
+        return _database_summaries(session, sweep_id)
+    return _run_summaries(done_runs(session=session, sweep_id=sweep_id))  # SQLite has no stddev
 
 
 def summaries(*, session: Session, sweep_id: int) -> list[dict[str, Any]]:
-    return summarize(sweep_samples(session=session, sweep_id=sweep_id))
+    """``summarize`` of the sweep's samples, without holding them: a million trials' worth."""
+    none = (stats.summarize([]), stats.summarize([]))
+    by_config = _summaries_by_config(session, sweep_id)
+    return [_summary(cid, params, *by_config.get(cid, none)) for cid, params in _configs(session, sweep_id)]
 
 
 def _row(a: int, b: int, x: np.ndarray, y: np.ndarray, alpha: float) -> dict[str, Any]:
@@ -81,18 +157,26 @@ def significance(*, session: Session, sweep_id: int, alpha: float = 0.05, config
     """Every pair of the sweep's configurations, compared as thesis §4.2.2: of all of them (at
     most ``max_configs``: the table grows with the square of their number), of ``configs``
     among them (grid order), or of the ``top`` by mean (best first; unrun or diverged ones never)."""
+    if top is not None and configs is None:  # the summaries choose; only the chosen are read
+        means = {cid: r.mean for cid, (r, _) in _summaries_by_config(session, sweep_id).items() if r.mean is not None}
+        grid = _configs(session, sweep_id)
+        chosen = sorted((cid for cid, _ in grid if cid in means), key=lambda cid: -means[cid])[:top]
+        params = dict(grid)
+        by_config = done_runs(session=session, sweep_id=sweep_id, configs=chosen).by_config()
+        return _table([ConfigSamples(cid, params[cid], *by_config[cid]) for cid in chosen], alpha)
     samples = sweep_samples(session=session, sweep_id=sweep_id)
     if configs is not None:
         samples = chosen_samples(samples, configs, sweep_id)
-    elif top is not None:
-        means = [(s, m) for s in samples if (m := stats.summarize(s.returns).mean) is not None]
-        samples = [s for s, _ in sorted(means, key=lambda sm: -sm[1])[:top]]
     elif max_configs is not None and len(samples) > max_configs:
         pairs = len(samples) * (len(samples) - 1) // 2
         raise Unprocessable(
             f"sweep {sweep_id} has {len(samples):,} configurations, {pairs:,} pairs: ask for the best k with "
             f"?top=k, or for some with ?configs=ID,... (a whole table is computed up to {max_configs:,})",
             [{"loc": ["query", "top"], "msg": "needed for a sweep this large", "type": "too_large"}])
+    return _table(samples, alpha)
+
+
+def _table(samples: list[ConfigSamples], alpha: float) -> list[dict[str, Any]]:
     return _adjusted([_row(x.config_id, y.config_id, x.returns, y.returns, alpha)
                       for x, y in combinations(samples, 2)], alpha)
 

@@ -7,7 +7,16 @@ import numpy as np
 import pytest
 from scipy import stats as sp
 
-from core.stats import best, compare, curve_summary, hedges_g, holm, significance_table, summarize
+from core.stats import (
+    best,
+    compare,
+    curve_summary,
+    hedges_g,
+    holm,
+    significance_table,
+    summarize,
+    summarize_runs,
+)
 
 
 def scipy_choice(a, b, alpha=0.05):
@@ -64,6 +73,26 @@ def test_summary_degenerate():
     one = summarize([4.0])
     assert (one.mean, one.sd, one.se) == (4.0, None, None)
     assert summarize([2.0, 2.0]).sd == 0.0
+
+
+def test_summaries_of_runs_equal_each_summary():
+    """``summarize_runs`` (a sweep's configurations in one pass) is ``summarize`` of each run:
+    runs of one, constant runs, diverged runs (NaN, +-inf) and returns around -1e6 with a small
+    spread, where a sum of squares would cancel."""
+    rng = np.random.default_rng(5)
+    runs = [rng.normal(-1e6, 3.0, 30), np.array([4.0]), np.array([2.0, 2.0]), rng.normal(0, 1, 100),
+            np.array([1.0, np.nan, 3.0]), np.array([np.inf]), np.array([-np.inf, 2.0]), rng.integers(0, 9, 7) * 1.0]
+    starts = np.cumsum([0] + [len(r) for r in runs[:-1]])
+    got = summarize_runs(np.concatenate(runs), starts)
+    for run, g in zip(runs, got, strict=True):
+        want = summarize(run)
+        assert (g.n, g.diverged) == (want.n, want.diverged)
+        for a, b in ((g.mean, want.mean), (g.sd, want.sd), (g.se, want.se)):
+            assert (a is None) == (b is None)
+            if a is not None:
+                assert a == pytest.approx(b, rel=1e-12, abs=1e-12)
+    assert got[0].se == pytest.approx(sp.sem(runs[0]), rel=1e-9)
+    assert summarize_runs(np.empty(0), np.empty(0, dtype=int)) == []
 
 
 def no_nan(c):

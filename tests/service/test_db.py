@@ -323,6 +323,29 @@ def test_top_up_reuses_finished_trials(sessions):
         assert t.total_return == again.total_return and t.events == again.events
 
 
+def test_trials_have_their_parents_and_lie_in_grid_order(sessions):
+    """What the dropped foreign keys (migration 0006) held, after overlapping sweeps, a
+    top-up and a cancel: every trial has its configuration, every membership its sweep and
+    trial; and a sweep's new trials are numbered configuration by configuration in grid order."""
+    first = submit(sessions, grid={"alpha_r": [0.5, 0.05]}, seeds=3, name="first")
+    second = submit(sessions, grid={"alpha_r": [0.05, 0.005, 0.5]}, seeds=5, name="second")
+    with session_scope(sessions) as session:
+        queue.cancel_sweep(session=session, sweep_id=first)
+        orphans = session.execute(text(
+            "SELECT (SELECT count(*) FROM trial WHERE config_id NOT IN (SELECT id FROM config)),"
+            " (SELECT count(*) FROM sweep_trial WHERE sweep_id NOT IN (SELECT id FROM sweep)),"
+            " (SELECT count(*) FROM sweep_trial WHERE trial_id NOT IN (SELECT id FROM trial))")).one()
+        rows = session.execute(text(
+            "SELECT c.params, t.seed FROM trial t JOIN config c ON c.id = t.config_id ORDER BY t.id")).all()
+    assert tuple(orphans) == (0, 0, 0)
+    order = [(json.loads(p) if isinstance(p, str) else p)["alpha_r"] for p, _ in rows]
+    seeds = [seed for _, seed in rows]
+    assert order == [0.5] * 3 + [0.05] * 3 + [0.05] * 2 + [0.005] * 5 + [0.5] * 2
+    assert seeds == [0, 1, 2] * 2 + [3, 4] + [0, 1, 2, 3, 4] + [3, 4]
+    with session_scope(sessions) as session:
+        assert queue.progress(session=session, sweep_id=second)["total"] == 15
+
+
 def test_cancel_stops_pending_but_keeps_trials_another_sweep_needs(sessions):
     grid = {"alpha_r": [0.0005, 0.05]}
     keep = submit(sessions, grid=grid, seeds=2, name="keep")
