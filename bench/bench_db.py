@@ -11,6 +11,7 @@ peak so far (it never falls). The PostgreSQL database is created if missing and 
 """
 
 import argparse
+import os
 import resource
 import statistics
 import subprocess
@@ -25,18 +26,19 @@ from sqlalchemy import text, update
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from core.costs import CostModel  # noqa: E402
 from core.trial import TrialResult  # noqa: E402
 from service.store import queue, results  # noqa: E402
 from service.store.engine import make_engine, make_sessionmaker, session_scope  # noqa: E402
 from service.store.migrate import upgrade  # noqa: E402
 from service.store.models import Trial, TrialStatus  # noqa: E402
 from service.store.specs import SweepSpec, expand  # noqa: E402
-from worker.dispatcher import MAX_CLAIM  # noqa: E402
+from worker.dispatcher import MAX_CLAIM, Dispatcher  # noqa: E402
 
 SPEC = SweepSpec(name="bench", env="cartpole", algorithm="double_ac", steps=10_000, seeds=100, curve_points=20,
                  grid={"alpha_r": [1e-5 * (i + 1) for i in range(100)],
                        "alpha_w": [1e-5 * (i + 1) for i in range(100)]})
-BATCH = 500  # results recorded per transaction (the dispatcher's largest task)
+BATCH = Dispatcher.max_batch  # results recorded per transaction: the largest task
 
 
 def peak_mib() -> float:
@@ -74,9 +76,15 @@ def bench(url: str, label: str) -> None:
         with session_scope(sessions) as session:
             return queue.claim_pending_trials(session=session, worker="bench", limit=limit, lease_seconds=60)
 
-    for size in (BATCH, MAX_CLAIM):
+    # what a dispatcher holds for these trials on this machine (it claims up to that many at once),
+    # the largest task and the largest claim
+    dispatcher = Dispatcher(sessions)
+    held = dispatcher.holding(round(dispatcher.in_flight_per_cpu * (os.cpu_count() or 1)),
+                              CostModel().estimate(SPEC.env, SPEC.algorithm, SPEC.steps))
+    for size, what in ((held, "a dispatcher's holding here"), (BATCH, "the largest task"),
+                       (MAX_CLAIM, "the largest claim")):
         times = [timed(lambda s=size: claim(s))[1] for _ in range(10)]
-        report(f"claim {size:,} (median of 10)", statistics.median(times))
+        report(f"claim {size:,}: {what} (median of 10)", statistics.median(times))
     claimed = claim(BATCH * 10)
     curve = np.linspace(-1, 0, SPEC.curve_points)
 

@@ -204,6 +204,10 @@ class Dispatcher:
         trials, two tasks' worth per slot, so that a finished task is followed at once. At the
         size of the trials claimed last; one per slot while nothing is known."""
         estimate = self._estimate(self._claimed[-1]) if self._claimed else self._last_estimate
+        return self.holding(capacity, estimate)
+
+    def holding(self, capacity: int, estimate: float | None) -> int:
+        """Trials held for ``capacity`` task slots of trials estimated at ``estimate`` seconds each."""
         per_task = 1 if estimate is None else self._per_task(estimate)
         return capacity * per_task * (2 if per_task > 1 else 1)
 

@@ -122,6 +122,17 @@ def _seed_filter(seeds: Sequence[int]) -> Any:
     return Trial.seed.in_(list(seeds))
 
 
+# one statement object, built once: building it for every claim (and its cache key) cost more
+# than SQLite took to run it
+_CLAIMABLE = (select(_TRIALS.c.id).join(Config, Config.id == _TRIALS.c.config_id)
+              .where(_TRIALS.c.status == TrialStatus.pending, Config.results_version == bindparam("c_version"))
+              .order_by(_TRIALS.c.id).limit(bindparam("c_limit")).with_for_update(of=_TRIALS, skip_locked=True))
+_CLAIM = (update(_TRIALS).where(_TRIALS.c.id.in_(_CLAIMABLE.scalar_subquery()))
+          .values(status=TrialStatus.running, worker=bindparam("c_worker"), attempts=_TRIALS.c.attempts + 1,
+                  started_at=bindparam("c_now"), lease_expires_at=bindparam("c_until"), error=None)
+          .returning(_TRIALS.c.id, _TRIALS.c.config_id, _TRIALS.c.seed))
+
+
 def claim_pending_trials(
     *, session: Session, worker: str, limit: int, lease_seconds: float, now: datetime | None = None
 ) -> list[ClaimedTrial]:
@@ -131,25 +142,22 @@ def claim_pending_trials(
     numbers that the configuration's hash does not stand for.
     """
     now = now or utcnow()
-    trials = _TRIALS.c
-    candidates = (select(trials.id).join(Config, Config.id == trials.config_id)
-                  .where(trials.status == TrialStatus.pending, Config.results_version == RESULTS_VERSION)
-                  .order_by(trials.id).limit(limit).with_for_update(of=_TRIALS, skip_locked=True))
     # on the table, not the ORM: its bookkeeping of the updated rows was a third of a claim's time
     connection = session.connection()
-    claimed = connection.execute(
-        update(_TRIALS).where(trials.id.in_(candidates.scalar_subquery()))
-        .values(status=TrialStatus.running, worker=worker, attempts=trials.attempts + 1, started_at=now,
-                lease_expires_at=now + timedelta(seconds=lease_seconds), error=None)
-        .returning(trials.id, trials.config_id, trials.seed)
-    ).tuples().all()
+    if connection.dialect.name == "postgresql":
+        # a claim lost with the server's last moments is harmless (its trials are pending again,
+        # and a result is stored whatever the status): no wait for the disk, a third of a claim
+        connection.exec_driver_sql("SET LOCAL synchronous_commit = off")
+    claimed = connection.execute(_CLAIM, {
+        "c_version": RESULTS_VERSION, "c_limit": limit, "c_worker": worker, "c_now": now,
+        "c_until": now + timedelta(seconds=lease_seconds)}).tuples().all()
     if not claimed:
         return []
     configs = {c.id: c for c in connection.execute(
         select(Config.id, Config.env, Config.algorithm, Config.params, Config.steps, Config.curve_points)
         .where(Config.id.in_({config_id for _, config_id, _ in claimed})))}
     out = []
-    for trial_id, config_id, seed in sorted(claimed):
+    for trial_id, config_id, seed in sorted(claimed, key=lambda row: row[0]):
         c = configs[config_id]
         out.append(ClaimedTrial(trial_id, config_id, seed, c.env, c.algorithm, c.params, c.steps, c.curve_points))
     return out
