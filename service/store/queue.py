@@ -139,7 +139,8 @@ def claim_pending_trials(
     """Mark up to ``limit`` pending trials running for ``worker``, oldest first, atomically.
 
     Only trials of this code's ``RESULTS_VERSION``: a worker of another version would store
-    numbers that the configuration's hash does not stand for.
+    numbers that the configuration's hash does not stand for. On PostgreSQL the caller's
+    transaction then commits without waiting for the disk: claim in a transaction of its own.
     """
     now = now or utcnow()
     # on the table, not the ORM: its bookkeeping of the updated rows was a third of a claim's time
