@@ -102,11 +102,17 @@ def summarize(values: Sequence[float] | np.ndarray) -> Summary:
     if n == 0:
         return Summary(0, None, None, None)
     if bad := diverged(x):
+        return summary_of(n, None, None, bad)
+    return summary_of(n, float(np.mean(x)), float(np.std(x, ddof=1)) if n >= 2 else None)
+
+
+def summary_of(n: int, mean: float | None, sd: float | None, bad: int = 0) -> Summary:
+    """The summary of n values with this mean and sd (``bad`` of them diverged): none for a
+    diverged run, no sd or se below two values."""
+    if bad:
         return Summary(n, None, None, None, bad)
-    mean = float(np.mean(x))
-    if n < 2:
+    if n < 2 or sd is None:
         return Summary(n, mean, None, None)
-    sd = float(np.std(x, ddof=1))
     return Summary(n, mean, sd, sd / math.sqrt(n))
 
 
@@ -124,16 +130,8 @@ def summarize_runs(values: np.ndarray, starts: np.ndarray) -> list[Summary]:
     mean = np.add.reduceat(clean, starts) / n
     deviation = clean - np.repeat(mean, n)  # two passes, as np.std: no cancellation
     var = np.add.reduceat(deviation * deviation, starts) / np.maximum(n - 1, 1)
-    out = []
-    for k, m, v, b in zip(n.tolist(), mean.tolist(), var.tolist(), bad.tolist(), strict=True):
-        if b:
-            out.append(Summary(k, None, None, None, b))
-        elif k < 2:
-            out.append(Summary(k, m, None, None))
-        else:
-            sd = math.sqrt(v)
-            out.append(Summary(k, m, sd, sd / math.sqrt(k)))
-    return out
+    return [summary_of(k, m, math.sqrt(v), b)
+            for k, m, v, b in zip(n.tolist(), mean.tolist(), var.tolist(), bad.tolist(), strict=True)]
 
 
 def _finite(p: float) -> bool:

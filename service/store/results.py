@@ -1,7 +1,6 @@
 """Result queries for the endpoints: per-configuration summaries, significance tables
 (within a sweep and between two), best configurations, learning curves."""
 
-import math
 from collections.abc import Collection
 from dataclasses import asdict, dataclass
 from itertools import combinations
@@ -109,13 +108,7 @@ def _database_summaries(session: Session, sweep_id: int) -> dict[int, tuple[stat
         Trial.config_id, func.count(), func.count(Trial.total_return), func.avg(Trial.total_return),
         func.stddev_samp(Trial.total_return), func.avg(events), func.stddev_samp(events))
         .where(_done(sweep_id)).group_by(Trial.config_id))
-
-    def summary(n: int, mean: float, sd: float | None, bad: int = 0) -> stats.Summary:
-        if bad:
-            return stats.Summary(n, None, None, None, bad)
-        return stats.Summary(n, mean, sd, None if sd is None else sd / math.sqrt(n))
-
-    return {cid: (summary(n, r_mean, r_sd, n - finite), summary(n, e_mean, e_sd))
+    return {cid: (stats.summary_of(n, r_mean, r_sd, n - finite), stats.summary_of(n, e_mean, e_sd))
             for cid, n, finite, r_mean, r_sd, e_mean, e_sd in rows}
 
 
