@@ -8,8 +8,8 @@ committed reports (docs/results); a speed-up must leave them as they are. If one
 on purpose, bump ``core.RESULTS_VERSION`` (new configurations' hashes then differ from the
 stored ones, and the trials run again) and take the new fingerprints.
 
-The totals and the types are compared exactly, the actions and the curve to 10 significant
-digits: their last bits can depend on the machine's C library, which picks its exp, cos and pow
+The types and events are compared exactly, the totals to 12 significant digits, the actions and the
+curve to 10: their last bits can depend on the machine's C library, which picks its exp, cos and pow
 by the CPU's features (``test_another_variant_of_the_math_library_has_the_same_fingerprints``).
 Until the trace decays were computed by that library's pow (``core.traces.decays``) they were
 NumPy's, which uses AVX-512 routines on a CPU that has them: the same commit's bytes differed
@@ -50,6 +50,19 @@ CASES = [
      "b75fd255081dedc2"),
     ("cartpole", "double_ac", {"n_types": 3, "actor_step_scaling": "none", "alpha_theta_hat": 0.05}, 3000, -94.0, 94,
      "ce5da48ceffc64a7"),
+    # the problems added later (design §1), taken from the code that computed docs/results/next; trials
+    # that the other variant of the C library keeps (the acrobot is chaotic: where an arm swings up, the last
+    # bits of a cos decide when, and such trials' fingerprints are the library's)
+    ("pendulum", "ac", {"lambda_theta": 0}, 5000, -22546.467538738638, 209, "690445b71ba2024c"),
+    ("pendulum", "catv", {"lambda_theta": 0, "alpha_w": 0.001, "alpha_theta": 0.01}, 5000, -35641.6000523573, 196,
+     "9c4f3aa34d8f5104"),
+    ("pendulum", "double_ac", {"lambda_theta": 0}, 5000, -40510.33946662458, 0, "6b0144942c263e17"),
+    ("pendulum", "catv", {"lambda_theta": 0, "type_target": "chosen", "alpha_w": 0.01}, 5000, -34564.614329991935,
+     191, "c4b518a350718bd6"),
+    ("acrobot", "ac", {"lambda_theta": 0, "alpha_w": 0.01}, 5000, -5000.0, 0, "e70bd94236b3a5e4"),
+    ("acrobot", "catv", {"lambda_theta": 0, "alpha_w": 0.01, "alpha_theta": 0.01, "truncated": True}, 5000, -5000.0,
+     0, "97e88029461d1c59"),
+    ("acrobot", "double_ac", {"lambda_theta": 0.9375}, 5000, -5000.0, 0, "3c5377c51c13a304"),
 ]
 
 
@@ -57,7 +70,8 @@ CASES = [
                          ids=[f"{c[0]}-{c[1]}" for c in CASES])
 def test_results_are_those_of_the_committed_reports(env, algorithm, params, steps, total, events, fingerprint):
     result, record = run_trial_recorded(env, algorithm, params, steps, 11, 20, record=True)
-    assert (result.total_return, result.events) == (total, events)
+    # pendulum's rewards are not whole numbers: their sum's last bits are the C library's
+    assert (result.total_return, result.events) == (pytest.approx(total, rel=1e-12, abs=0), events)
     assert fingerprint_of(record, result.curve) == fingerprint
 
 
