@@ -25,14 +25,12 @@ from dataclasses import dataclass, field
 
 import ray
 from ray.exceptions import RayTaskError
-from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 
 from core.costs import CostModel
 from service.store import queue
 from service.store.costs import model as measured_costs
 from service.store.engine import DATABASE_ERRORS, session_scope
-from service.store.models import SweepTrial
 from worker.tasks import run_trials_task
 
 log = logging.getLogger("mlsweep.dispatcher")
@@ -268,10 +266,7 @@ class Dispatcher:
             for trial_id, out, error in finished:
                 if out is None:
                     queue.record_failure(session=session, trial_id=trial_id, error=error or "unknown error")
-            sweep_ids = set(session.scalars(select(SweepTrial.sweep_id).where(
-                SweepTrial.trial_id.in_([t for t, _, _ in finished]))))
-            for sid in sweep_ids:
-                queue.refresh_sweep_status(session=session, sweep_id=sid)
+            queue.refresh_statuses_of_trials(session=session, trial_ids=[t for t, _, _ in finished])
         del self._unrecorded[:len(finished)]
         if self.on_result:
             for trial_id, _, _ in finished:

@@ -283,9 +283,22 @@ def derive_status(stored: str, p: dict[str, int]) -> SweepStatus:
     return SweepStatus.pending
 
 
+_SWEEPS = cast(Table, Sweep.__table__)
+_MEMBERS = cast(Table, SweepTrial.__table__)
+# statements built once, executed on the tables: the dispatcher refreshes its sweeps' status after
+# every batch of results, and building them (and the ORM's load of the sweep) was most of that
+_ANY = select(exists().where(_MEMBERS.c.sweep_id == bindparam("a_sweep"), _MEMBERS.c.trial_id == _TRIALS.c.id,
+                             _TRIALS.c.status.in_(bindparam("a_statuses", expanding=True))))
+_SWEEP_STATUS = select(_SWEEPS.c.status).where(_SWEEPS.c.id == bindparam("s_sweep"))
+_SWEEPS_OF_TRIALS = (select(_SWEEPS.c.id, _SWEEPS.c.status).where(_SWEEPS.c.id.in_(
+    select(_MEMBERS.c.sweep_id).where(_MEMBERS.c.trial_id.in_(bindparam("s_trials", expanding=True))))))
+_SET_STATUS = (update(_SWEEPS).where(_SWEEPS.c.id == bindparam("s_sweep"))
+               .values(status=bindparam("s_status"),  # finished_at kept unless it finishes now
+                       finished_at=func.coalesce(bindparam("s_finished"), _SWEEPS.c.finished_at)))
+
+
 def _any(session: Session, sweep_id: int, *statuses: TrialStatus) -> bool:
-    return bool(session.scalar(select(exists().where(
-        SweepTrial.sweep_id == sweep_id, SweepTrial.trial_id == Trial.id, Trial.status.in_(statuses)))))
+    return bool(session.connection().execute(_ANY, {"a_sweep": sweep_id, "a_statuses": list(statuses)}).scalar())
 
 
 def current_status(session: Session, sweep_id: int, stored: str) -> SweepStatus:
@@ -303,12 +316,24 @@ def current_status(session: Session, sweep_id: int, stored: str) -> SweepStatus:
 def refresh_sweep_status(*, session: Session, sweep_id: int, counts: dict[str, int] | None = None) -> SweepStatus:
     """Store a sweep's status as its trials now make it (the writers call this: enqueue and
     the dispatcher); ``counts``: its ``progress``, when the caller has it already."""
-    sweep = session.get(Sweep, sweep_id)
-    if sweep is None:
+    stored = session.connection().execute(_SWEEP_STATUS, {"s_sweep": sweep_id}).scalar()
+    if stored is None:
         raise NotFound(f"sweep {sweep_id} not found")
-    status = derive_status(sweep.status, counts) if counts else current_status(session, sweep_id, sweep.status)
-    if status != sweep.status:
-        sweep.status = status
-        if status in (SweepStatus.done, SweepStatus.failed):
-            sweep.finished_at = utcnow()
+    return _store_status(session, sweep_id, stored, counts)
+
+
+def refresh_statuses_of_trials(*, session: Session, trial_ids: Sequence[int]) -> dict[int, SweepStatus]:
+    """``refresh_sweep_status`` of every sweep that holds one of these trials (the dispatcher's,
+    after a batch of results): each sweep's status by id."""
+    if not trial_ids:
+        return {}
+    sweeps = session.connection().execute(_SWEEPS_OF_TRIALS, {"s_trials": list(trial_ids)}).tuples().all()
+    return {sweep_id: _store_status(session, sweep_id, stored, None) for sweep_id, stored in sweeps}
+
+
+def _store_status(session: Session, sweep_id: int, stored: str, counts: dict[str, int] | None) -> SweepStatus:
+    status = derive_status(stored, counts) if counts else current_status(session, sweep_id, stored)
+    if status != stored:
+        finished = utcnow() if status in (SweepStatus.done, SweepStatus.failed) else None
+        session.connection().execute(_SET_STATUS, {"s_sweep": sweep_id, "s_status": status, "s_finished": finished})
     return status
