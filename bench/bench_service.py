@@ -106,11 +106,15 @@ def main() -> None:
             if not args.skip_cp_trace:
                 ratios = []
                 for k in range(args.repeat):
+                    service_cpu = time.process_time()  # this process: the API, the dispatcher, Ray's driver
                     wall, trials = run(client, moved(CP_TRACE, k))
+                    service_cpu = time.process_time() - service_cpu
                     busy = sum(t["seconds"] for t in trials)
+                    trial_cpu = sum(t["cpu_seconds"] or t["seconds"] for t in trials)
                     ratios.append(wall / (busy / cpus))
                     print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = "
-                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}")
+                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}  (trials' CPU {trial_cpu / busy:.0%} of"
+                          f" their seconds; the service's process {service_cpu:.2f} CPU-s)")
                 print(f"cp-trace ratio, median of {args.repeat}: {statistics.median(ratios):.3f} (goal <= 1.05)")
         if not args.skip_tune:
             for reuse in (True, False) if args.tune_defaults else (True,):
