@@ -3,9 +3,10 @@ cell that carries one of its findings, each of its departures from the text turn
 (``specs/thesis-code-ablation/<cell>-<switch>``: the switch as the code and off), each turned on
 alone from every switch off (``<cell>on-<switch>``), and every one off (``<cell>-all-off``: the
 correct agent, statistically). Each departure's effect is read by the sweep's own test of its two
-configurations, Holm-adjusted over the cell's departures."""
+configurations, Holm-adjusted over the cell's departures. Mountain car's cells are quoted in goals
+(steps + total return), as its findings are."""
 
-from typing import Any
+from typing import Any, NamedTuple
 
 from core import stats
 from service.analysis.findings.measures import Measured, num, p, table
@@ -18,16 +19,17 @@ def _shown(config: dict[str, Any], digits: int) -> str:
     return f"{num(config['mean'], digits)} ± {num(config['se'], digits)}"
 
 
-def alone(cell: str, switches: list[str], base: bool, digits: int = 1) -> Block:
+def alone(cell: str, switches: list[str], base: bool, digits: int = 1, goals: bool = False) -> Block:
     """The ablation table of one cell: each switch turned from ``base`` alone (``base`` True: off
     alone from the code, sweeps ``<cell>-<switch>``; False: on alone from every switch off, sweeps
     ``<cell>on-<switch>``), read by each sweep's own test, Holm-adjusted over the cell's switches;
-    the lead sets the code (``<cell>-<switch>``'s) beside every switch off (``<cell>-all-off``)."""
+    the lead sets the code (``<cell>-<switch>``'s) beside every switch off (``<cell>-all-off``);
+    ``goals``: means in goals (mountain car)."""
     turned, start_name, name_alone = ("off", "as the code", "off alone") if base else \
         ("on", "every switch off", "on alone")
 
     def block(load: Load) -> str:
-        code, every_off, effects, holm = _read(load, cell, switches, base)
+        code, every_off, effects, holm = _read(load, cell, switches, base, goals)
         goal = code if not base else every_off  # where turning a switch would lead, were it the whole story
         rows, moved = [], []
         for s in sorted(switches, key=lambda s: -abs(effects[s][1]["mean"] - effects[s][0]["mean"])):
@@ -52,26 +54,34 @@ def alone(cell: str, switches: list[str], base: bool, digits: int = 1) -> Block:
 Effect = tuple[dict[str, Any], dict[str, Any], dict[str, Any]]  # (before, after, their test)
 
 
-def _read(load: Load, cell: str, switches: list[str], base: bool) -> tuple[dict[str, Any], dict[str, Any],
-                                                                           dict[str, Effect], dict[str, float | None]]:
-    """(as the code, every switch off, each switch's effect, its Holm-adjusted p) of a cell."""
+def _read(load: Load, cell: str, switches: list[str], base: bool, goals: bool) -> tuple[
+        dict[str, Any], dict[str, Any], dict[str, Effect], dict[str, float | None]]:
+    """(as the code, every switch off, each switch's effect, its Holm-adjusted p) of a cell, the
+    means in goals where ``goals``."""
     prefix = cell if base else f"{cell}on"
     data = load(FOLDER, [f"{prefix}-{s}" for s in switches] + [f"{cell}-all-off", f"{cell}-{switches[0]}"])
-    code = Measured(data[f"{cell}-{switches[0]}"]).one(**{switches[0]: True})
-    every_off = Measured(data[f"{cell}-all-off"]).one()
+    measured = Measured.goals if goals else Measured
+
+    def one(key: str, **where: Any) -> dict[str, Any]:
+        m = measured(data[key])
+        c = m.one(**where)
+        return {**c, "mean": c["mean"] + m.offset}
+
     effects = {}
     for s in switches:
-        m = Measured(data[f"{prefix}-{s}"])
-        [row] = m.pairs({s: base}, {s: not base})
-        effects[s] = (m.one(**{s: base}), m.one(**{s: not base}), row)
+        key = f"{prefix}-{s}"
+        [row] = Measured(data[key]).pairs({s: base}, {s: not base})
+        effects[s] = (one(key, **{s: base}), one(key, **{s: not base}), row)
     holm = dict(zip(switches, stats.holm([effects[s][2]["p_value"] for s in switches]), strict=True))
-    return code, every_off, effects, holm
+    return one(f"{cell}-{switches[0]}", **{switches[0]: True}), one(f"{cell}-all-off"), effects, holm
 
 
-def _makers(load: Load, cell: str, switches: list[str], base: bool, digits: int) -> str:
+def _makers(load: Load, cell: str, switches: list[str], base: bool, digits: int, goals: bool) -> str:
     """The switches whose turning alone moves the cell significantly towards the other end (off
     alone: towards every switch off; on alone: towards the code), with their evidence."""
-    code, every_off, effects, holm = _read(load, cell, switches, base)
+    if not switches:
+        return "not run"
+    code, every_off, effects, holm = _read(load, cell, switches, base, goals)
     goal = every_off if base else code
     out = []
     for s in sorted(switches, key=lambda s: -abs(effects[s][1]["mean"] - effects[s][0]["mean"])):
@@ -82,17 +92,29 @@ def _makers(load: Load, cell: str, switches: list[str], base: bool, digits: int)
     return "; ".join(out) or "none"
 
 
-def summary(findings: list[tuple[str, str, str, list[str], list[str]]], digits: int = 1) -> Block:
-    """The table finding → departures that make it → evidence: for each (finding, what a correct
-    agent finds, cell, the switches turned off alone, those turned on alone), the code and every
-    switch off at the cell, the departures whose removal alone moves it towards every switch off,
+class Finding(NamedTuple):
+    """A row of the summary: the thesis' finding, what the correct agents find, the cell that carries
+    it, the switches turned off alone from the code and those turned on alone from every one off."""
+
+    finding: str
+    correct: str
+    cell: str
+    off: list[str]
+    on: list[str]
+    goals: bool = False  # means in goals (mountain car)
+
+
+def summary(findings: list[Finding], digits: int = 1) -> Block:
+    """The table finding → departures that make it → evidence: for each finding, the code and every
+    switch off at its cell, the departures whose removal alone moves it towards every switch off,
     and those that alone move every switch off towards the code."""
     def block(load: Load) -> str:
         rows = []
-        for finding, correct, cell, off, on in findings:
-            code, every_off, _, _ = _read(load, cell, off, True)
-            rows.append([finding, correct, f"{_shown(code, digits)} / {_shown(every_off, digits)}",
-                         _makers(load, cell, off, True, digits), _makers(load, cell, on, False, digits)])
+        for f in findings:
+            code, every_off, _, _ = _read(load, f.cell, f.off, True, f.goals)
+            rows.append([f.finding, f.correct, f"{_shown(code, digits)} / {_shown(every_off, digits)}",
+                         _makers(load, f.cell, f.off, True, digits, f.goals),
+                         _makers(load, f.cell, f.on, False, digits, f.goals)])
         return table(["thesis' finding", "correct agents", "the code's agent at the cell: as the code / every "
                       "switch off", "off alone, moves it towards every switch off", "on alone (every other off), "
                       "moves it towards the code"], rows)
@@ -107,9 +129,9 @@ CARTPOLE_DAC_OFF = [s for s in CARTPOLE_DAC if s != "unconfined_types"]  # moot 
 
 BLOCKS: dict[str, Block] = {
     "ablation-summary": summary([
-        ("Cart pole (fig. 4.9, ch. 5): the double actor-critic beats single-level at the thesis' settings",
-         "at the thesis' type-level settings the double actor-critic stays near the untrained policy; "
-         "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC)]),
+        Finding("Cart pole (fig. 4.9, ch. 5): the double actor-critic beats single-level at the thesis' settings",
+                "at the thesis' type-level settings the double actor-critic stays near the untrained policy; "
+                "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC)]),
     "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
 }
