@@ -39,11 +39,12 @@ CP_TRACE = {"name": "cp-trace", "env": "cartpole", "algorithm": "double_ac", "st
 
 def run(client: TestClient, spec: dict) -> tuple[float, list[dict]]:
     """Seconds from the submit to the sweep's end as the service recorded it (``finished_at``):
-    polled at leisure, so that the polling takes no CPU from the trials and adds no wait."""
+    polled once a second, as ``mlsweep reproduce`` does (the end's time is the service's, so the
+    polling adds no wait)."""
     start = time.time()
     sid = client.post("/sweeps", json=spec).json()["id"]
     while (sweep := client.get(f"/sweeps/{sid}").json())["status"] not in ("done", "failed"):
-        time.sleep(0.25)
+        time.sleep(1.0)
     wall = datetime.fromisoformat(sweep["finished_at"]).timestamp() - start
     return wall, client.get(f"/sweeps/{sid}/trials").json()["trials"]
 
