@@ -206,9 +206,9 @@ def _claim_loop(url, worker, out, batch=7, ready=None):
         out.extend(c.trial_id for c in got)
 
 
-def _claim_process(url, worker, conn):
+def _claim_process(url, worker, conn, ready):
     ids = []
-    _claim_loop(url, worker, ids)
+    _claim_loop(url, worker, ids, ready=ready)
     conn.send(ids)
     conn.close()
 
@@ -224,8 +224,8 @@ def test_two_dispatchers_claim_disjoint_sets_covering_everything(db_url, session
             t.join()
     else:  # separate processes on PostgreSQL
         ctx = mp.get_context("spawn")
-        pipes = [ctx.Pipe() for _ in range(2)]
-        procs = [ctx.Process(target=_claim_process, args=(db_url, f"w{i}", pipes[i][1])) for i in range(2)]
+        pipes, ready = [ctx.Pipe() for _ in range(2)], ctx.Barrier(2)
+        procs = [ctx.Process(target=_claim_process, args=(db_url, f"w{i}", pipes[i][1], ready)) for i in range(2)]
         for p in procs:
             p.start()
         got = [pipes[i][0].recv() for i in range(2)]
