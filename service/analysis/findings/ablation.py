@@ -127,11 +127,18 @@ CARTPOLE_DAC = ["terminal_value_zero", "type_level_average", "raw_low_reward", "
 
 CARTPOLE_DAC_OFF = [s for s in CARTPOLE_DAC if s != "unconfined_types"]  # moot with the code's shared range
 
+MOUNTAINCAR_TRUNCATED = ["fixed_start", "terminal_value_zero", "greedy_nan", "shared_exploration", "stale_unchosen",
+                         "absolute_sigma", "code_tiles", "goal_at_any_speed"]
+
 BLOCKS: dict[str, Block] = {
     "ablation-summary": summary([
         Finding("Cart pole (fig. 4.9, ch. 5): the double actor-critic beats single-level at the thesis' settings",
                 "at the thesis' type-level settings the double actor-critic stays near the untrained policy; "
-                "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC)]),
+                "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC),
+        Finding("Mountain car (fig. 4.15): truncated actors reach no goal except at α_w = 0.1",
+                "truncated CATV reaches the goal at every setting of the figure's grid, as clipped CATV does",
+                "mc-truncated", MOUNTAINCAR_TRUNCATED, [], goals=True)]),
     "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
+    "ablation-mountaincar-truncated-off": alone("mc-truncated", MOUNTAINCAR_TRUNCATED, base=True, goals=True),
 }
