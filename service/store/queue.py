@@ -292,9 +292,6 @@ _ANY = select(exists().where(_MEMBERS.c.sweep_id == bindparam("a_sweep"), _MEMBE
 _SWEEP_STATUS = select(_SWEEPS.c.status).where(_SWEEPS.c.id == bindparam("s_sweep"))
 _SWEEPS_OF_TRIALS = (select(_SWEEPS.c.id, _SWEEPS.c.status).where(_SWEEPS.c.id.in_(
     select(_MEMBERS.c.sweep_id).where(_MEMBERS.c.trial_id.in_(bindparam("s_trials", expanding=True))))))
-_SET_STATUS = (update(_SWEEPS).where(_SWEEPS.c.id == bindparam("s_sweep"))
-               .values(status=bindparam("s_status"),  # finished_at kept unless it finishes now
-                       finished_at=func.coalesce(bindparam("s_finished"), _SWEEPS.c.finished_at)))
 
 
 def _any(session: Session, sweep_id: int, *statuses: TrialStatus) -> bool:
@@ -334,6 +331,11 @@ def refresh_statuses_of_trials(*, session: Session, trial_ids: Sequence[int]) ->
 def _store_status(session: Session, sweep_id: int, stored: str, counts: dict[str, int] | None) -> SweepStatus:
     status = derive_status(stored, counts) if counts else current_status(session, sweep_id, stored)
     if status != stored:
-        finished = utcnow() if status in (SweepStatus.done, SweepStatus.failed) else None
-        session.connection().execute(_SET_STATUS, {"s_sweep": sweep_id, "s_status": status, "s_finished": finished})
+        # a few times in a sweep's life: through the ORM, so that a sweep the session holds (the one
+        # enqueue_sweep returns) says it too, and flushed, so that the statements above read it
+        sweep = session.get_one(Sweep, sweep_id)
+        sweep.status = status
+        if status in (SweepStatus.done, SweepStatus.failed):
+            sweep.finished_at = utcnow()
+        session.flush()
     return status

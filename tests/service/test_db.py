@@ -307,6 +307,11 @@ def test_top_up_reuses_finished_trials(sessions):
         samples = {s.config_id: s for s in results.sweep_samples(session=session, sweep_id=second)}
         n_trials = session.scalar(select(func.count()).select_from(Trial))
     assert n_trials == 60  # nothing stored twice
+    configs, seeds = expand(SweepSpec(name="again", env="cartpole", algorithm="catv", steps=300, grid=grid, seeds=30,
+                                      curve_points=4), max_trials=100)
+    with session_scope(sessions) as session:  # every trial done already: the sweep it returns says so
+        again = queue.enqueue_sweep(session=session, name="again", spec={}, configs=configs, seeds=seeds)
+        assert (again.status, again.finished_at is not None) == ("done", True)
     for row in summary:
         x = samples[row["config_id"]].returns
         assert row["n"] == 30 and row["mean"] == pytest.approx(np.mean(x), rel=1e-12)
