@@ -10,11 +10,18 @@ from sqlalchemy import text
 
 from service.store.engine import make_engine, make_sessionmaker
 from service.store.migrate import upgrade
+from tests.alone import turn
 from tests.support import TABLES
 from worker.dispatcher import start_ray
 
 PG_SERVER = os.environ.get("MLSWEEP_TEST_PG", "postgresql://postgres@127.0.0.1:5432")
 PG_DB = f"mlsweep_test_{os.getpid()}"  # a database of this test run's own
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    with turn(alone=item.get_closest_marker("alone") is not None):
+        yield
 
 
 def pg_url(name: str = PG_DB) -> str:

@@ -157,7 +157,9 @@ def test_killed_ray_worker_process_is_retried(local_ray, tmp_path, monkeypatch):
     with serve_in_process(db_url) as client:
         sid = client.post("/sweeps", json=spec).json()["id"]
         pid = wait_until("a trial in flight", running_seed_0, timeout=120)[0]
-        assert client.get(f"/sweeps/{sid}").json()["progress"]["done"] == 0  # it runs still
+        # it runs still (seed 1 may have finished already on a busy machine)
+        assert [t["status"] for t in client.get(f"/sweeps/{sid}/trials").json()["trials"] if t["seed"] == 0] \
+            == ["running"]
         os.kill(pid, signal.SIGKILL)  # the worker process that runs seed 0
         s = wait_done(client.get, sid)
         trials = client.get(f"/sweeps/{sid}/trials").json()["trials"]

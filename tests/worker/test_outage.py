@@ -53,6 +53,7 @@ def assert_every_trial_once_and_exact(client, sid) -> None:
 
 
 @pytest.mark.postgres
+@pytest.mark.alone  # the server goes away for every test
 @pytest.mark.skipif(not PG_VERSION or not shutil.which("pg_ctlcluster"),
                     reason="restarts the PostgreSQL server, which needs it local with pg_ctlcluster")
 def test_postgres_restarted_then_stopped_for_30_s_mid_sweep(local_ray, pg_database, caplog):

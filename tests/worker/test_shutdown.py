@@ -12,7 +12,7 @@ import pytest
 
 from tests.support import free_port, start_service, wait_for_line
 
-pytestmark = pytest.mark.ray
+pytestmark = [pytest.mark.ray, pytest.mark.alone]  # any new Ray process would be counted
 RAY_NAMES = ("ray::", "raylet", "gcs_server", "dashboard", "runtime_env")
 
 
