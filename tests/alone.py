@@ -24,6 +24,8 @@ def turn(alone: bool) -> Iterator[None]:
         yield
         return
     base = os.path.join(tempfile.gettempdir(), f"mlsweep-tests-{run}")
+    # unlocked explicitly, not by closing: a child forked during the test shares the open files,
+    # and would hold the locks for as long as it lives
     with open(base + ".gate", "a") as gate, open(base + ".lock", "a") as lock:
         fcntl.flock(gate, fcntl.LOCK_EX)
         try:

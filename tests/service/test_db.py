@@ -23,7 +23,8 @@ from service.store.specs import SweepSpec, expand
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
 
-def submit(sessions, **spec):
+def enqueue(session, **spec):
+    """The sweep of ``spec`` (small mountain car CATV trials unless it says otherwise), as enqueue_sweep returns it."""
     spec.setdefault("name", "test")
     spec.setdefault("env", "mountaincar")
     spec.setdefault("algorithm", "catv")
@@ -31,9 +32,13 @@ def submit(sessions, **spec):
     spec.setdefault("curve_points", 4)
     s = SweepSpec(**spec)
     configs, seeds = expand(s, max_trials=1_000_000)
+    return queue.enqueue_sweep(session=session, name=s.name, spec=s.model_dump(mode="json"), configs=configs,
+                               seeds=seeds)
+
+
+def submit(sessions, **spec):
     with session_scope(sessions) as session:
-        return queue.enqueue_sweep(session=session, name=s.name, spec=s.model_dump(mode="json"), configs=configs,
-                                   seeds=seeds).id
+        return enqueue(session, **spec).id
 
 
 def run_all(sessions, worker="w", batch=50):
@@ -307,10 +312,8 @@ def test_top_up_reuses_finished_trials(sessions):
         samples = {s.config_id: s for s in results.sweep_samples(session=session, sweep_id=second)}
         n_trials = session.scalar(select(func.count()).select_from(Trial))
     assert n_trials == 60  # nothing stored twice
-    configs, seeds = expand(SweepSpec(name="again", env="cartpole", algorithm="catv", steps=300, grid=grid, seeds=30,
-                                      curve_points=4), max_trials=100)
     with session_scope(sessions) as session:  # every trial done already: the sweep it returns says so
-        again = queue.enqueue_sweep(session=session, name="again", spec={}, configs=configs, seeds=seeds)
+        again = enqueue(session, env="cartpole", steps=300, grid=grid, seeds=30, name="again")
         assert (again.status, again.finished_at is not None) == ("done", True)
     for row in summary:
         x = samples[row["config_id"]].returns
