@@ -22,10 +22,18 @@ def test_the_committed_findings_are_what_the_committed_databases_say():
     assert all(f"<!-- findings: {name} -->" in text for name in BLOCKS)  # every block is in the README
 
 
+def committed_block(name: str) -> str:
+    text = (RESULTS / "README.md").read_text()
+    start = text.index(f"<!-- findings: {name} -->")
+    return text[start:text.index("<!-- /findings -->", start) + len("<!-- /findings -->")]
+
+
 @pytest.fixture
 def results(tmp_path):
-    """A copy of the results README beside the committed databases (linked, not copied)."""
-    shutil.copy(RESULTS / "README.md", tmp_path / "README.md")
+    """A README of two committed blocks (cart pole's fig-4.9, mountain car's fig-4.17; the whole
+    README is the first test's) beside the committed databases (linked, not copied)."""
+    (tmp_path / "README.md").write_text(f"# two blocks\n\n{committed_block('fig-4.9')}\n\n"
+                                        f"{committed_block('fig-4.17')}\n")
     for db in RESULTS.glob("*/mlsweep.db"):
         folder = db.parent.name
         (tmp_path / folder).mkdir()
@@ -51,7 +59,7 @@ def test_an_unknown_block_or_a_missing_database_is_a_clear_error(results, capsys
     readme.write_text(readme.read_text() + "\n<!-- findings: fig-9.99 -->\n<!-- /findings -->\n")
     assert main(["findings", "--results", str(results), "--check"]) == 2
     assert "no findings block named 'fig-9.99'" in capsys.readouterr().err
-    shutil.copy(RESULTS / "README.md", readme)
+    readme.write_text(committed_block("fig-4.9"))
     (results / "cartpole" / "mlsweep.db").unlink()
     assert main(["findings", "--results", str(results), "--check"]) == 2
     assert "no database" in capsys.readouterr().err
