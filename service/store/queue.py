@@ -8,9 +8,8 @@ transaction is ``BEGIN IMMEDIATE`` (``service.store.engine``), so one writer at 
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from datetime import datetime, timedelta
-from typing import Any, cast
+from typing import Any, NamedTuple, cast
 
 import numpy as np
 from sqlalchemy import (
@@ -44,8 +43,9 @@ ANALYZE_AFTER = 50_000  # trials enqueued at once after which PostgreSQL's stati
 _TRIALS = cast(Table, Trial.__table__)
 
 
-@dataclass(frozen=True)
-class ClaimedTrial:
+class ClaimedTrial(NamedTuple):
+    """A claimed trial with what running it needs (a tuple: a claim builds hundreds at once)."""
+
     trial_id: int
     config_id: int
     seed: int
@@ -132,6 +132,9 @@ _CLAIM = (update(_TRIALS).where(_TRIALS.c.id.in_(_CLAIMABLE.scalar_subquery()))
                   started_at=bindparam("c_now"), lease_expires_at=bindparam("c_until"), error=None)
           .returning(_TRIALS.c.id, _TRIALS.c.config_id, _TRIALS.c.seed))
 
+_CLAIMED_CONFIGS = (select(Config.id, Config.env, Config.algorithm, Config.params, Config.steps, Config.curve_points)
+                    .where(Config.id.in_(bindparam("ids", expanding=True))))
+
 
 def claim_pending_trials(
     *, session: Session, worker: str, limit: int, lease_seconds: float, now: datetime | None = None
@@ -154,14 +157,10 @@ def claim_pending_trials(
         "c_until": now + timedelta(seconds=lease_seconds)}).tuples().all()
     if not claimed:
         return []
-    configs = {c.id: c for c in connection.execute(
-        select(Config.id, Config.env, Config.algorithm, Config.params, Config.steps, Config.curve_points)
-        .where(Config.id.in_({config_id for _, config_id, _ in claimed})))}
-    out = []
-    for trial_id, config_id, seed in sorted(claimed, key=lambda row: row[0]):
-        c = configs[config_id]
-        out.append(ClaimedTrial(trial_id, config_id, seed, c.env, c.algorithm, c.params, c.steps, c.curve_points))
-    return out
+    configs = {config_id: rest for config_id, *rest in connection.execute(
+        _CLAIMED_CONFIGS, {"ids": list({config_id for _, config_id, _ in claimed})}).tuples()}
+    return [ClaimedTrial(trial_id, config_id, seed, *configs[config_id])
+            for trial_id, config_id, seed in sorted(claimed)]
 
 
 def renew_lease(*, session: Session, trial_ids: Sequence[int], worker: str, lease_seconds: float) -> int:
