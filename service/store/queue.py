@@ -110,8 +110,10 @@ def enqueue_sweep(
                     .values(status=TrialStatus.pending, error=None, worker=None, lease_expires_at=None))
     if session.get_bind().dialect.name == "postgresql" and len(configs) * len(seeds) >= ANALYZE_AFTER:
         # the planner's row counts, now: with a table it believes near empty it claims by sorting
-        # every pending trial (1.2 s a claim at a million) instead of walking the (status, id) index
-        session.execute(text("ANALYZE trial, sweep_trial"))
+        # every pending trial (1.2 s a claim at a million) instead of walking the pending index --
+        # the configurations' table too: believing it a few dozen rows, it starts the claim's join
+        # from there (300 ms a claim with 3,000 configurations of 100 seeds)
+        session.execute(text("ANALYZE trial, sweep_trial, config"))
     refresh_sweep_status(session=session, sweep_id=sweep.id)
     return sweep
 

@@ -405,3 +405,21 @@ def test_postgres_connections_survive_a_server_side_drop(pg_database):
     with engine.connect() as conn:  # pre-ping finds the dead connection and opens a new one
         assert conn.exec_driver_sql("SELECT 1").scalar() == 1
     engine.dispose()
+
+
+@pytest.mark.postgres
+@pytest.mark.parametrize("own_db_url", ["postgres"], indirect=True)  # PostgreSQL's planner
+def test_a_large_sweep_on_postgres_is_claimed_through_the_pending_index(own_db_url):
+    """A large sweep renews the planner's statistics of every table a claim joins: believing the
+    new configurations a few dozen rows, it would sort every pending trial at each claim."""
+    sessions = make_sessionmaker(make_engine(own_db_url))
+    grid = {"alpha_r": [1e-5 * (i + 1) for i in range(50)], "alpha_w": [1e-5 * (i + 1) for i in range(20)]}
+    assert 1000 * 60 >= queue.ANALYZE_AFTER
+    submit(sessions, seeds=60, grid=grid)
+    with session_scope(sessions) as session:
+        connection = session.connection()
+        claim = queue._CLAIM.compile(dialect=connection.dialect)
+        plan = "\n".join(row[0] for row in connection.exec_driver_sql(f"EXPLAIN {claim}", {
+            **claim.params, "c_version": core.RESULTS_VERSION, "c_limit": 500, "c_worker": "w", "c_now": utcnow(),
+            "c_until": utcnow()}))
+    assert "ix_trial_pending" in plan and "Sort" not in plan, plan
