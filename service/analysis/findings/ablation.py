@@ -130,6 +130,9 @@ CARTPOLE_DAC_OFF = [s for s in CARTPOLE_DAC if s != "unconfined_types"]  # moot 
 MOUNTAINCAR_TRUNCATED = ["fixed_start", "terminal_value_zero", "greedy_nan", "shared_exploration", "stale_unchosen",
                          "absolute_sigma", "code_tiles", "goal_at_any_speed"]
 
+# the clipped agent is also subject to the code's unclipped samples
+MOUNTAINCAR_AVGREWARD = [*MOUNTAINCAR_TRUNCATED, "unconfined_types"]
+
 BLOCKS: dict[str, Block] = {
     "ablation-summary": summary([
         Finding("Cart pole (fig. 4.9, ch. 5): the double actor-critic beats single-level at the thesis' settings",
@@ -137,8 +140,12 @@ BLOCKS: dict[str, Block] = {
                 "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC),
         Finding("Mountain car (fig. 4.15): truncated actors reach no goal except at α_w = 0.1",
                 "truncated CATV reaches the goal at every setting of the figure's grid, as clipped CATV does",
-                "mc-truncated", MOUNTAINCAR_TRUNCATED, [], goals=True)]),
+                "mc-truncated", MOUNTAINCAR_TRUNCATED, [], goals=True),
+        Finding("Mountain car (fig. 4.13): clipped CATV reaches no goal at α_r = 0.01",
+                "clipped CATV reaches the goal at every α_r of the figure (14 … 342 goals)",
+                "mc-avgreward", MOUNTAINCAR_AVGREWARD, [], goals=True)]),
     "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
     "ablation-mountaincar-truncated-off": alone("mc-truncated", MOUNTAINCAR_TRUNCATED, base=True, goals=True),
+    "ablation-mountaincar-avgreward-off": alone("mc-avgreward", MOUNTAINCAR_AVGREWARD, base=True, goals=True),
 }
