@@ -414,8 +414,9 @@ def test_a_large_sweep_on_postgres_is_claimed_through_the_pending_index(own_db_u
     new configurations a few dozen rows, it would sort every pending trial at each claim."""
     sessions = make_sessionmaker(make_engine(own_db_url))
     grid = {"alpha_r": [1e-5 * (i + 1) for i in range(50)], "alpha_w": [1e-5 * (i + 1) for i in range(20)]}
-    assert 1000 * 60 >= queue.ANALYZE_AFTER
-    submit(sessions, seeds=60, grid=grid)
+    seeds = 60
+    assert 50 * 20 * seeds >= queue.ANALYZE_AFTER  # large enough for enqueue to renew the statistics
+    submit(sessions, seeds=seeds, grid=grid)
     with session_scope(sessions) as session:
         connection = session.connection()
         claim = queue._CLAIM.compile(dialect=connection.dialect)
