@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from service.analysis.findings import BLOCKS
+from service.analysis.findings import BLOCK, BLOCKS
 from service.analysis.findings.measures import num, p, setting, span, value
 from service.cli.local import committed_sweeps
 from service.cli.main import main
@@ -23,9 +23,8 @@ def test_the_committed_findings_are_what_the_committed_databases_say():
 
 
 def committed_block(name: str) -> str:
-    text = (RESULTS / "README.md").read_text()
-    start = text.index(f"<!-- findings: {name} -->")
-    return text[start:text.index("<!-- /findings -->", start) + len("<!-- /findings -->")]
+    """The committed README's block of that name, markers included."""
+    return next(m.group(0) for m in BLOCK.finditer((RESULTS / "README.md").read_text()) if m.group("name") == name)
 
 
 @pytest.fixture
