@@ -23,9 +23,10 @@ class Traces(NamedTuple):
     over the features it holds, stored over a running scale (``z_true = scale * z``) so that a
     decay costs one multiplication, and the vector that leaves the window is subtracted again
     (its features' counts say when one is gone, set exactly to 0). A step then costs the
-    features in the window, which on slow states are a few times T. The sums are regrouped, so
-    the last bits differ from the code's order; ``tests/core/test_thesis_kernel.py`` holds the
-    result to the plain ring of ``tests/reference/thesis_code.py``."""
+    features in the window, which on slow states are a few times T (a window of one vector keeps
+    no holders). The sums are regrouped, so the last bits differ from the code's order;
+    ``tests/core/test_thesis_kernel.py`` holds the result to the plain ring of
+    ``tests/reference/thesis_code.py``."""
     w: np.ndarray  # float64[K, N]: the weights
     z: np.ndarray  # float64[K, N]: the trace over scale[k]
     holders: np.ndarray  # int32[K, N]: how many kept vectors hold the feature
@@ -63,17 +64,24 @@ def value(tr, k, xs, r, n, fw):
 
 @inlined
 def push(tr, k, xs, r, n, scale, fw):
-    """Decay z and add scale * phi(row r of xs); the oldest kept vector leaves once L are kept."""
+    """Decay z and add scale * phi(row r of xs); the oldest kept vector leaves once L are kept.
+    A window of one vector (lambda 0) keeps no holders: the vector leaving takes its features to
+    exactly 0, so z is the new vector's alone and the features held are its own."""
     # every array read here first, outside any branch: a field first read inside one makes
-    # numba count references to all of them in the caller (core/compiled.py)
+    # numba count references to all of them in the caller (core/compiled.py); for the same
+    # reason the two kinds of window take their own loops by their ranges, not by a branch
     z, count, live, slot, hx, hn, ha, meta, scales = tr.z, tr.holders, tr.live, tr.slot, tr.hx, tr.hn, tr.ha, \
         tr.meta, tr.scale
     length = hx.shape[1]
+    one = length == 1
     head = (meta[k, 1] + 1) % length
     full = meta[k, 0] == length
     meta[k, 0] += 0 if full else 1
     a = ha[k, head]
-    for i in range(hn[k, head] if full else 0):  # the oldest leaves
+    for i in range(hn[k, head] if full and one else 0):
+        z[k, hx[k, head, i]] = 0.0
+    meta[k, 2] = 0 if one else meta[k, 2]
+    for i in range(hn[k, head] if full and not one else 0):  # the oldest leaves
         f = hx[k, head, i]
         count[k, f] -= 1
         z[k, f] = z[k, f] - a * fw[i] if count[k, f] > 0 else 0.0
@@ -97,7 +105,13 @@ def push(tr, k, xs, r, n, scale, fw):
     a = scale / c
     hn[k, head] = m
     ha[k, head] = a
-    for i in range(m):
+    for i in range(m if one else 0):
+        f = xs[r, i]
+        hx[k, head, i] = f
+        z[k, f] += a * fw[i]
+        live[k, i] = f
+    meta[k, 2] = m if one else meta[k, 2]
+    for i in range(0 if one else m):
         f = xs[r, i]
         hx[k, head, i] = f
         z[k, f] += a * fw[i]

@@ -35,6 +35,8 @@ def same_run(env: str, agent: str, p: dict, seed: int = 3) -> tuple[float, int]:
 
 CASES = [(env, agent, {}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
 CASES += [(env, agent, {"truncated": True}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
+# lambda 0, as the sweeps' actors (and cart pole's shared-decay critics): a window of one vector
+CASES += [(env, agent, {"lambda_theta": 0.0}) for env in ("cartpole", "mountaincar") for agent in SWITCHES]
 # each switch off alone on one problem: cart pole's own on cart pole, the rest on mountain car (its
 # reference is the quicker; the code paths a switch takes are the same on both)
 CASES += [("cartpole" if name in ON_CARTPOLE else "mountaincar", agent, {name: False})
