@@ -246,10 +246,15 @@ def cmd_findings(args: argparse.Namespace) -> int:
     if not readme.is_file():
         print(f"mlsweep findings: no {readme}", file=sys.stderr)
         return 2
-    specs = spec_files([specs_folder() / d for d in ("thesis", "extra", "next", "thesis-code-ablation")])
+    shared = spec_files([specs_folder() / d for d in ("thesis", "extra", "next", "thesis-code-ablation")])
+    own = {"thesis-code": spec_files([specs_folder() / "thesis-code"])}  # the thesis' ids, the code's agents
+
+    def load(folder: str, keys: list[str]) -> dict[str, Any]:
+        specs = own.get(folder, shared)
+        return committed_sweeps(results / folder / "mlsweep.db", {k: specs[k] for k in keys})
+
     try:
-        text = rewrite(readme, lambda folder, keys: committed_sweeps(results / folder / "mlsweep.db",
-                                                                     {k: specs[k] for k in keys}))
+        text = rewrite(readme, load)
     except (KeyError, LookupError) as e:
         print(f"mlsweep findings: {e}", file=sys.stderr)
         return 2

@@ -5,14 +5,15 @@ number there cannot drift from its data: each block between ``<!-- findings: NAM
 ``intervals`` re-reads the thesis' comparisons with interval estimates; ``cartpole`` and
 ``mountaincar`` write the tables that set each of the thesis' findings beside this run's, and
 the prose that explains them, from ``measures`` of the sweeps; ``beyond`` the comparisons of
-the sweeps the thesis did not run (``next/``); ``ablation`` which of the thesis code's departures
+the sweeps the thesis did not run (``next/``); ``thesis_code`` the thesis' sweeps as its own
+code computes them (``thesis-code/``); ``ablation`` which of the thesis code's departures
 made its numbers (``thesis-code-ablation/``).
 """
 
 import re
 from pathlib import Path
 
-from service.analysis.findings import ablation, beyond, cartpole, mountaincar
+from service.analysis.findings import ablation, beyond, cartpole, mountaincar, thesis_code
 from service.analysis.findings.intervals import FIG_4_9, FIG_4_17, figure_block
 from service.analysis.findings.source import Block, Load, cached
 
@@ -24,6 +25,7 @@ BLOCKS: dict[str, Block] = {
     **cartpole.BLOCKS,
     **mountaincar.BLOCKS,
     **beyond.BLOCKS,
+    **thesis_code.BLOCKS,
     **ablation.BLOCKS,
 }
 

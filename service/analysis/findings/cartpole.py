@@ -11,7 +11,15 @@ SWEEPS = ["cp-trace", "cp-high-step", "cp-avg-reward", "cp-epsilon", "cp-low-ste
           "cp-low-step-clipped", "cp-single"]
 STABLE = "cp-low-step-stable-type-critic"  # extra/: cp-low-step (clipped) with alpha_w_hat 1e-4
 
-
+# the thesis' claims, as its text states them (the other results folders read them too)
+TRACE = "Trace decays (fig. 4.2): 9 of 36 pairs not significant, all pairs with the same λ_θ; λ_w matters, λ_θ does not"
+TYPE_STEPS = ("Type-level step sizes (fig. 4.3): 52 of 120 significant, mostly α̂_w = 0.1 against the rest; "
+              "\"not very sensitive\"")
+AVG_REWARD = "Average-reward step (fig. 4.4): 34 of 36 significant, high sensitivity, peak at α_r = 0.05"
+EPSILON = "ε of CATV (fig. 4.5): 13 of 28 significant, ε 0.05 and 0.1 differ from all, the rest alike"
+LOW_STEPS = "Low-level step sizes (fig. 4.6): the actor step matters, the critic only at small actor steps"
+TRUNCATED_VS_CLIPPED = "Truncated vs clipped never significant (fig. 4.9)"
+MULTILEVEL = "Multilevel beats single-level at every setting but one, and best against best (fig. 4.9)"
 
 
 def _listed(settings: list[str]) -> str:
@@ -21,8 +29,7 @@ def _listed(settings: list[str]) -> str:
 def _trace(m: Measured) -> list[str]:
     ns = same(m.pairs())
     low = (0.75, 0)
-    return ["Trace decays (fig. 4.2): 9 of 36 pairs not significant, all pairs with the same λ_θ; λ_w matters, "
-            "λ_θ does not",
+    return [TRACE,
             f"{len(ns)} of {len(m.pairs())} pairs not significant ({m.sharing(ns, 'lambda_theta')} of them with the "
             f"same λ_θ). λ_w = 0.9375 is the worst critic decay ({span(m.means(lambda_w=0.9375))} whatever λ_θ); "
             f"λ_w 0.75 and 0 with λ_θ 0.75 or 0 reach {span(m.means(lambda_w=low, lambda_theta=low))} — but λ_θ "
@@ -32,8 +39,7 @@ def _trace(m: Measured) -> list[str]:
 
 def _type_steps(m: Measured) -> list[str]:
     best = m.best()
-    return ["Type-level step sizes (fig. 4.3): 52 of 120 significant, mostly α̂_w = 0.1 against the rest; "
-            "\"not very sensitive\"",
+    return [TYPE_STEPS,
             f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; α̂_w decides: 1e-4 gives "
             f"{span(m.means(alpha_w_hat=1e-4))} (the best, {num(m.best_mean())}, at {m.setting(best)}), 1e-3 gives "
             f"{span(m.means(alpha_w_hat=1e-3))}, 0.01 and 0.1 give {span(m.means(alpha_w_hat=(0.01, 0.1)))} "
@@ -43,7 +49,7 @@ def _type_steps(m: Measured) -> list[str]:
 
 def _avg_reward(m: Measured) -> list[str]:
     top = sorted(m.configs(), key=lambda c: -c["mean"])[:3]
-    return ["Average-reward step (fig. 4.4): 34 of 36 significant, high sensitivity, peak at α_r = 0.05",
+    return [AVG_REWARD,
             f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; all within {span(m.means())}; the "
             "three best: " + ", ".join(f"{m.setting(c)} ({num(c['mean'])})" for c in top),
             "disagrees on the sensitivity; the peak's place roughly agrees", ""]
@@ -52,7 +58,7 @@ def _avg_reward(m: Measured) -> list[str]:
 def _epsilon(m: Measured) -> list[str]:
     low = tuple(e for e in (0, 0.0001, 0.0005, 0.001, 0.005, 0.01))
     high = [(e, m.pairs({"epsilon": e}, {"epsilon": low})) for e in (0.1, 0.05)]
-    return ["ε of CATV (fig. 4.5): 13 of 28 significant, ε 0.05 and 0.1 differ from all, the rest alike",
+    return [EPSILON,
             f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; "
             + " and ".join(f"ε {e} ({num(m.mean(epsilon=e))}) differs from {len(significant(rows))} of the "
                            f"{len(rows)} ε ≤ 0.01" for e, rows in high)
@@ -62,7 +68,7 @@ def _epsilon(m: Measured) -> list[str]:
 
 
 def _low_steps(truncated: Measured, clipped: Measured) -> list[str]:
-    return ["Low-level step sizes (fig. 4.6): the actor step matters, the critic only at small actor steps",
+    return [LOW_STEPS,
             f"truncated: {len(same(truncated.pairs()))} of {len(truncated.pairs())} pairs not significant, all "
             f"within {span(truncated.means())}; clipped: {len(same(clipped.pairs()))} of {len(clipped.pairs())} not "
             f"significant, within {span(clipped.means())}",
@@ -73,7 +79,7 @@ def _truncated_vs_clipped(c: Compared) -> list[str]:
     sig = [f"{setting(r.setting)}: {'truncated' if r.by_test == 'A' else 'clipped'} better"
            for r in c.settings if r.by_test != "same"]
     holds = count(c.settings, "by_interval", "same")
-    return ["Truncated vs clipped never significant (fig. 4.9)",
+    return [TRUNCATED_VS_CLIPPED,
             f"{len(sig)} of {len(c.settings)} settings significant at p < 0.05 ({_listed(sig)}), "
             f"{len(c.settings) - count(c.settings, 'by_holm', 'same')} after Holm's adjustment (over the "
             f"{len(c.rows)} tests of truncated against clipped); best vs best p = {p(c.best.comparison.p_value)}",
@@ -89,7 +95,7 @@ def _multilevel_vs_single(truncated: Compared, clipped: Compared, three: list[Re
     tb, cb = truncated.best, clipped.best
     wins = [f"{s} ({name})" for name, c in (("truncated", truncated), ("clipped", clipped)) for s in read_as(c, "A")]
     stable_better = count(stable.settings, "by_test", "A")
-    return ["Multilevel beats single-level at every setting but one, and best against best (fig. 4.9)",
+    return [MULTILEVEL,
             f"no significant difference at {count(clipped.settings, 'by_test', 'same')} of {len(clipped.settings)} "
             f"settings (clipped) and {count(truncated.settings, 'by_test', 'same')} of {len(truncated.settings)} "
             f"(truncated); where there is one **single-level is better**: clipped at {_listed(read_as(clipped, 'B'))}; "

@@ -1,0 +1,107 @@
+"""The thesis' sweeps as the thesis' own code computes them (``thesis-code/``), read against the
+thesis' claims: where the code's agents give what the thesis reports, its numbers measured the
+code (with its departures from the text), not the algorithms the text describes.
+
+Settings are named as the thesis names them. Its double actor-critic's step-size labels drove
+the other level in the code (``THESIS_LABELS``): the sweeps store what the code took, and these
+rows translate back."""
+
+from typing import Any
+
+from core.thesis_code import THESIS_LABELS
+from service.analysis.findings import cartpole
+from service.analysis.findings.intervals import FIG_4_9, figure
+from service.analysis.findings.measures import Measured, g, num, p, same, significant, span, table
+from service.analysis.findings.source import Block, Compared, Load, count, read_as
+
+FOLDER = "thesis-code"
+LABELS = THESIS_LABELS["thesis_double_ac"]
+
+
+def _code(**thesis: Any) -> dict[str, Any]:
+    """A slice of a double actor-critic sweep named by the thesis' labels, as the code's parameters."""
+    return {LABELS.get(k, k): v for k, v in thesis.items()}
+
+
+def _trace(m: Measured) -> list[str]:
+    ns = same(m.pairs())
+    by = {lam: span(m.means(lambda_theta=lam), 1) for lam in (0.75, 0, 0.9375)}
+    return [cartpole.TRACE,
+            f"{len(ns)} of {len(m.pairs())} pairs not significant, {m.sharing(ns, 'lambda_theta')} of them with the "
+            f"same λ_θ; λ_θ decides whatever λ_w: 0.75 gives {by[0.75]}, 0 gives {by[0]}, 0.9375 gives {by[0.9375]}",
+            "agrees on the counts; the thesis' reading (λ_w matters, λ_θ does not) is the reverse of them — in the "
+            "code λ_θ also decays both type-level traces (`type_decay_theta`)"]
+
+
+def _type_steps(m: Measured) -> list[str]:
+    high, rest = _code(alpha_w_hat=0.1), _code(alpha_w_hat=(0.0001, 0.001, 0.01))
+    against = m.pairs(high, rest)
+    within = m.pairs(rest)
+    return [cartpole.TYPE_STEPS,
+            f"{len(significant(m.pairs()))} of {len(m.pairs())} significant: {len(significant(against))} of the "
+            f"{len(against)} pairs of α̂_w = 0.1 against the rest, {len(significant(within))} of the {len(within)} "
+            f"among α̂_w ≤ 0.01; α̂_w = 0.1 gives {span(m.means(**high), 1)}, α̂_w ≤ 0.01 "
+            f"{span(m.means(**rest), 1)} whatever α̂_θ",
+            "agrees"]
+
+
+def _avg_reward(m: Measured) -> list[str]:
+    return [cartpole.AVG_REWARD,
+            f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; {span(m.means(), 1)}, the best at "
+            f"{m.setting(m.best())} ({m.shown(m.best(), 1)})",
+            "agrees"]
+
+
+def _epsilon(m: Measured) -> list[str]:
+    low = (0, 0.0001, 0.0005, 0.001, 0.005, 0.01)
+    high = [(e, m.pairs({"epsilon": e}, {"epsilon": low})) for e in (0.1, 0.05)]
+    return [cartpole.EPSILON,
+            f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; "
+            + " and ".join(f"ε {e} ({num(m.mean(epsilon=e), 1)}) differs from {len(significant(rows))} of the "
+                           f"{len(rows)} ε ≤ 0.01" for e, rows in high)
+            + f"; ε ≤ 0.01 alike ({span(m.means(epsilon=low), 1)}; {len(same(m.pairs({'epsilon': low})))} of their "
+            f"{len(m.pairs({'epsilon': low}))} pairs not significant)",
+            "agrees"]
+
+
+def _low_steps(truncated: Measured, clipped: Measured) -> list[str]:
+    def read(m: Measured) -> str:
+        big, small = _code(alpha_theta=(0.01, 0.1)), _code(alpha_theta=(0.0001, 0.001))
+        return (f"α_θ ≥ 0.01 gives {span(m.means(**big), 1)} whatever α_w, α_θ ≤ 0.001 gives "
+                f"{span(m.means(**small), 1)} by α_w")
+    return [cartpole.LOW_STEPS, f"truncated: {read(truncated)}; clipped: {read(clipped)}", "agrees"]
+
+
+def _truncated_vs_clipped(c: Compared) -> list[str]:
+    return [cartpole.TRUNCATED_VS_CLIPPED,
+            f"{len(c.settings) - count(c.settings, 'by_test', 'same')} of {len(c.settings)} settings significant at "
+            f"p < 0.05; best vs best p = {p(c.best.comparison.p_value)}",
+            "agrees"]
+
+
+def _multilevel_vs_single(truncated: Compared, clipped: Compared, trunc: Measured, clip: Measured,
+                          single: Measured) -> list[str]:
+    def read(c: Compared, multi: Measured) -> str:
+        return (f"multilevel better at {count(c.settings, 'by_test', 'A')} of {len(c.settings)} settings "
+                f"({'; '.join(read_as(c, 'A'))}), single-level at {count(c.settings, 'by_test', 'B')}; best vs best "
+                f"{multi.shown(multi.best(), 1)} against {single.shown(single.best(), 1)} "
+                f"(p = {p(c.best.comparison.p_value)}, g = {g(c.best.g)})")
+    return [cartpole.MULTILEVEL, f"truncated: {read(truncated, trunc)}. Clipped: {read(clipped, clip)}",
+            "agrees best against best (the code's double actor-critic at the thesis' settings); disagrees setting "
+            "by setting: where its Gaussian actors' step α_θ ≥ 0.01 it learns nothing"]
+
+
+def cartpole_table(load: Load) -> str:
+    d = load(FOLDER, cartpole.SWEEPS)
+    m = {k: Measured(v) for k, v in d.items()}
+    truncated_vs_clipped, truncated, clipped = figure(load, (FOLDER, FIG_4_9[1]))
+    rows = [_trace(m["cp-trace"]), _type_steps(m["cp-high-step"]), _avg_reward(m["cp-avg-reward"]),
+            _epsilon(m["cp-epsilon"]), _low_steps(m["cp-low-step-truncated"], m["cp-low-step-clipped"]),
+            _truncated_vs_clipped(truncated_vs_clipped),
+            _multilevel_vs_single(truncated, clipped, m["cp-low-step-truncated"], m["cp-low-step-clipped"],
+                                  m["cp-single"])]
+    return table(["thesis (§4.2)", "the thesis' code (`thesis-code/`; the thesis' labels)",
+                  "the code gives the thesis' finding"], rows)
+
+
+BLOCKS: dict[str, Block] = {"thesis-code-cartpole-table": cartpole_table}
