@@ -67,7 +67,7 @@ def test_compare_endpoint_agrees_with_scipy(local_ray, tmp_path):
 def test_ctrl_c_stops_reproduce_at_once_and_the_same_command_resumes(tmp_path):
     out = tmp_path / "report"
     command = [sys.executable, "-m", "service.cli", "reproduce", "mc-trace", "--seeds", "3",
-               "--steps-scale", "0.4", "--out", str(out)]  # ~30 s of trials: time to interrupt
+               "--steps-scale", "0.1", "--out", str(out)]  # ~7 s of trials: time to interrupt
     db = out / "mlsweep.db"
 
     def done_trials() -> dict[int, tuple[int, float]]:
