@@ -140,12 +140,15 @@ BLOCKS: dict[str, Block] = {
                 "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC),
         Finding("Mountain car (fig. 4.15): truncated actors reach no goal except at α_w = 0.1",
                 "truncated CATV reaches the goal at every setting of the figure's grid, as clipped CATV does",
-                "mc-truncated", MOUNTAINCAR_TRUNCATED, [], goals=True),
+                "mc-truncated", MOUNTAINCAR_TRUNCATED, ["greedy_nan"], goals=True),
         Finding("Mountain car (fig. 4.13): clipped CATV reaches no goal at α_r = 0.01",
                 "clipped CATV reaches the goal at every α_r of the figure (14 … 342 goals)",
-                "mc-avgreward", MOUNTAINCAR_AVGREWARD, [], goals=True)]),
+                "mc-avgreward", MOUNTAINCAR_AVGREWARD, ["greedy_nan"], goals=True)]),
     "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
     "ablation-mountaincar-truncated-off": alone("mc-truncated", MOUNTAINCAR_TRUNCATED, base=True, goals=True),
     "ablation-mountaincar-avgreward-off": alone("mc-avgreward", MOUNTAINCAR_AVGREWARD, base=True, goals=True),
+    # on mountain car only the one departure that off alone made the finding is turned on alone
+    "ablation-mountaincar-truncated-on": alone("mc-truncated", ["greedy_nan"], base=False, goals=True),
+    "ablation-mountaincar-avgreward-on": alone("mc-avgreward", ["greedy_nan"], base=False, goals=True),
 }
