@@ -14,7 +14,20 @@ SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-
           "mc-single", "mc-double-ac"]
 LOW_EPSILON = (0, 0.0001, 0.0005, 0.001, 0.005, 0.01)
 
-
+# the thesis' claims, as its text states them (``thesis_code`` reads them too)
+TRACE = ("Trace decays (fig. 4.11): 5 of 36 pairs not significant, one between two zero-return configurations, "
+         "the other four with the same λ_w; the critic's decay matters more than the actor's")
+EPSILON = ("ε of CATV (fig. 4.12): 6 of 28 not significant, two clusters {0, 0.0001, 0.0005} and "
+           "{0.005, 0.01, 0.05}; ε matters between low and high values")
+AVG_REWARD = ("Average-reward step (fig. 4.13): 4 of 36 not significant, one of them between the two zero-return "
+              "values; smaller steps better, except at the extreme")
+CLIPPED = "Low-level step sizes, clipped (fig. 4.14): 8 of 16 settings at zero return; step sizes matter"
+TRUNCATED = ("Truncated actors (fig. 4.15): zero return except at α_w = 0.1; \"truncated distributions do not work "
+             "for mountain car\"")
+MULTILEVEL = ("Multilevel vs single-level (fig. 4.17): single-level significantly better at almost every setting and "
+              "best against best; \"multilevel actions cannot match regular actor-critic\"")
+CURVES = ("Learning curves (fig. 4.18): multilevel starts learning much later; a dip near 400,000 steps in "
+          "every trial")
 
 
 def _at_zero(m: Measured) -> str:
@@ -29,8 +42,7 @@ def _of(rows: list[dict[str, Any]]) -> str:
 
 def _trace(m: Measured) -> list[str]:
     ns = same(m.pairs())
-    return ["Trace decays (fig. 4.11): 5 of 36 pairs not significant, one between two zero-return configurations, "
-            "the other four with the same λ_w; the critic's decay matters more than the actor's",
+    return [TRACE,
             f"{_of(m.pairs())}, {m.sharing(ns, 'lambda_w')} of them between configurations with the same λ_w; "
             f"{_at_zero(m)}. λ_w decides: λ_w = 0 reaches {span(m.means(lambda_w=0))} goals, 0.75 reaches "
             f"{span(m.means(lambda_w=0.75))}, 0.9375 only {span(m.means(lambda_w=0.9375))}, whatever λ_θ",
@@ -40,8 +52,7 @@ def _trace(m: Measured) -> list[str]:
 
 def _epsilon(m: Measured) -> list[str]:
     low = m.pairs({"epsilon": LOW_EPSILON})
-    return ["ε of CATV (fig. 4.12): 6 of 28 not significant, two clusters {0, 0.0001, 0.0005} and "
-            "{0.005, 0.01, 0.05}; ε matters between low and high values",
+    return [EPSILON,
             f"{_of(m.pairs())}; ε ≤ 0.01: {span(m.means(epsilon=LOW_EPSILON))} goals ({len(same(low))} of their "
             f"{len(low)} pairs not significant; "
             f"ε = 0 included: {m.shown(m.one(epsilon=0))}), ε = 0.05 ({num(m.mean(epsilon=0.05))}) and ε = 0.1 "
@@ -51,8 +62,7 @@ def _epsilon(m: Measured) -> list[str]:
 
 def _avg_reward(m: Measured) -> list[str]:
     best, worst = m.best(), m.worst()
-    return ["Average-reward step (fig. 4.13): 4 of 36 not significant, one of them between the two zero-return "
-            "values; smaller steps better, except at the extreme",
+    return [AVG_REWARD,
             f"{_of(m.pairs())}; {_at_zero(m)}; no trend with the step: {m.setting(best)} best ({m.shown(best)} "
             f"goals), {m.setting(worst)} worst ({m.shown(worst)}); α_r = 0.0005, the value of every other mountain "
             f"car sweep: {m.shown(m.one(alpha_r=0.0005))}. All nine ({span(m.means())}) sit near the floor of "
@@ -62,7 +72,7 @@ def _avg_reward(m: Measured) -> list[str]:
 
 def _clipped(m: Measured) -> list[str]:
     best = m.best()
-    return ["Low-level step sizes, clipped (fig. 4.14): 8 of 16 settings at zero return; step sizes matter",
+    return [CLIPPED,
             f"{_at_zero(m)} ({span(m.means())} goals); {len(same(m.pairs()))} of {len(m.pairs())} pairs not "
             f"significant; the critic's step decides: α_w ≤ 0.001 reaches {span(m.means(alpha_w=(0.0001, 0.001)))} "
             f"goals, α_w ≥ 0.01 only {span(m.means(alpha_w=(0.01, 0.1)))}, whatever α_θ (best {m.setting(best)}: "
@@ -72,8 +82,7 @@ def _clipped(m: Measured) -> list[str]:
 
 def _truncated(m: Measured, clip: Measured, clipped_vs_truncated: Compared) -> list[str]:
     c = clipped_vs_truncated
-    return ["Truncated actors (fig. 4.15): zero return except at α_w = 0.1; \"truncated distributions do not work "
-            "for mountain car\"",
+    return [TRUNCATED,
             f"{_at_zero(m)} ({span(m.means())} goals); like clipped, the critic's step decides (α_w ≤ 0.001: "
             f"{span(m.means(alpha_w=(0.0001, 0.001)))}; α_w = 0.01: {span(m.means(alpha_w=0.01))}; α_w = 0.1 — "
             f"the thesis' only working one — {span(m.means(alpha_w=0.1))}). Truncated vs clipped: significantly "
@@ -99,8 +108,7 @@ def _multilevel_vs_single(clipped: Compared, truncated: Compared, clipped_vs_tru
     cb, tb = clipped.best, truncated.best
     sb = single.best()
     differ = len(clipped_vs_truncated.settings) - count(clipped_vs_truncated.settings, "by_test", "same")
-    return ["Multilevel vs single-level (fig. 4.17): single-level significantly better at almost every setting and "
-            "best against best; \"multilevel actions cannot match regular actor-critic\"",
+    return [MULTILEVEL,
             f"single-level significantly better at {len(single_better)} of the {len(clipped.settings)} settings "
             f"({count(clipped.settings, 'by_holm', 'B')} also after Holm's adjustment over the {len(clipped.rows)} "
             f"tests of clipped against single-level; {count(in_three, 'by_holm', 'B')} over the {len(three)} of "
@@ -136,8 +144,7 @@ def _curves(clip: Measured, single: Measured) -> list[str]:
     learning = clip.configs(alpha_w=(0.0001, 0.001))
     firsts = [f for c in learning if (f := first_goal(_curve(clip, c), steps)) is not None]
     cb, sb = clip.best(), single.best()
-    return ["Learning curves (fig. 4.18): multilevel starts learning much later; a dip near 400,000 steps in "
-            "every trial",
+    return [CURVES,
             f"CATV's first goal is not later (half a goal on average by step {span(firsts)} for the clipped "
             f"configurations with α_w ≤ 0.001, by {first_goal(_curve(single, sb), steps):,} for single-level's "
             f"best), but it improves far more slowly (reward rate over the last 10 % of steps "
