@@ -107,13 +107,25 @@ def test_a_thesis_code_sweep_is_its_thesis_sweep_run_by_the_codes_agent(sweep_id
 
 
 ABLATION = sorted((SPECS.parent / "thesis-code-ablation").glob("*.json"))
+# cells of two settings: <cell>-code, <cell>-all-off and <cell>-<switch> (that switch off alone) each run the base
+# cell's configuration beside one at another setting, where the finding shows
+SETTING_CELLS = {"cp-lamw": "cp-dac", "cp-typestep": "cp-dac", "cp-avgr": "cp-dac", "cp-lowstep": "cp-dac"}
+
+
+def base_config(cell: str, which: str) -> dict:
+    """The base cell's configuration as the code ("code"), every switch off ("all-off") or one switch off."""
+    name = {"code": "terminal_value_zero"}.get(which, which)  # any of its sweeps has the code first
+    spec = SweepSpec(**json.loads((SPECS.parent / "thesis-code-ablation" / f"{cell}-{name}.json").read_text()))
+    configs = [c.params for c in expand(spec, max_trials=10_000)[0]]
+    return configs[0] if which in ("code", "all-off") else configs[1]
 
 
 @pytest.mark.parametrize("path", ABLATION, ids=lambda p: p.stem)
 def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     """specs/thesis-code-ablation/<cell>-<switch>: the cell's parameters, that switch as the code
     and off, or (cells ``*on``) every other switch off and that one off and on; <cell>-all-off
-    every switch off; its cell the same in every spec."""
+    every switch off; its cell the same in every spec. A cell of two settings (SETTING_CELLS):
+    that switch off at both, its first the base cell's configuration."""
     from core.thesis_code import SWITCHES
 
     spec = SweepSpec(**json.loads(path.read_text()))
@@ -125,7 +137,14 @@ def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     siblings = [json.loads(p.read_text()) for p in ABLATION if p.stem.startswith(f"{cell}-")]
     steps = {name: value for name, value in spec.params.items() if name not in toggles}
     assert all({k: v for k, v in s["params"].items() if k not in toggles} == steps for s in siblings)
-    if switch == "all-off":
+    (setting, values), = spec.grid.items()
+    if setting not in toggles:
+        assert cell in SETTING_CELLS and switch in {"code", "all-off", *toggles}
+        off = toggles if switch == "all-off" else set() if switch == "code" else {switch}
+        assert all(c.params[name] == (name not in off) for c in configs for name in toggles)
+        assert [c.params[setting] for c in configs] == values
+        assert configs[0].params == base_config(SETTING_CELLS[cell], switch)
+    elif switch == "all-off":
         assert all(not c.params[name] for c in configs for name in toggles)
     else:  # off alone from the code (True, False), or on alone from every switch off (False, True)
         code_first = spec.grid == {switch: [True, False]}
