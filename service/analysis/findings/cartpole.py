@@ -4,7 +4,7 @@ claims and the verdicts are the text's judgement, written here once."""
 
 from service.analysis.findings.intervals import FIG_4_9, figure
 from service.analysis.findings.measures import Measured, g, num, p, same, setting, significant, span, table
-from service.analysis.findings.source import STEP_SIZES, Block, Compared, Load, count, read_as
+from service.analysis.findings.source import LOW_EPSILON, STEP_SIZES, Block, Compared, Load, count, read_as
 from service.analysis.report import Reading, readings
 
 SWEEPS = ["cp-trace", "cp-high-step", "cp-avg-reward", "cp-epsilon", "cp-low-step-truncated",
@@ -55,16 +55,19 @@ def _avg_reward(m: Measured) -> list[str]:
             "disagrees on the sensitivity; the peak's place roughly agrees", ""]
 
 
-def _epsilon(m: Measured) -> list[str]:
-    low = tuple(e for e in (0, 0.0001, 0.0005, 0.001, 0.005, 0.01))
-    high = [(e, m.pairs({"epsilon": e}, {"epsilon": low})) for e in (0.1, 0.05)]
-    return [EPSILON,
-            f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; "
-            + " and ".join(f"ε {e} ({num(m.mean(epsilon=e))}) differs from {len(significant(rows))} of the "
+def epsilon_reading(m: Measured, digits: int = 0) -> str:
+    """How ε 0.1 and 0.05 differ from the ε ≤ 0.01 of a cart pole ε sweep, and those from each other."""
+    high = [(e, m.pairs({"epsilon": e}, {"epsilon": LOW_EPSILON})) for e in (0.1, 0.05)]
+    return (f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; "
+            + " and ".join(f"ε {e} ({num(m.mean(epsilon=e), digits)}) differs from {len(significant(rows))} of the "
                            f"{len(rows)} ε ≤ 0.01" for e, rows in high)
-            + f"; ε ≤ 0.01 alike ({span(m.means(epsilon=low))}; {len(same(m.pairs({'epsilon': low})))} of their "
-            f"{len(m.pairs({'epsilon': low}))} pairs not significant)",
-            "agrees", ""]
+            + f"; ε ≤ 0.01 alike ({span(m.means(epsilon=LOW_EPSILON), digits)}; "
+            f"{len(same(m.pairs({'epsilon': LOW_EPSILON})))} of their {len(m.pairs({'epsilon': LOW_EPSILON}))} pairs "
+            "not significant)")
+
+
+def _epsilon(m: Measured) -> list[str]:
+    return [EPSILON, epsilon_reading(m), "agrees", ""]
 
 
 def _low_steps(truncated: Measured, clipped: Measured) -> list[str]:

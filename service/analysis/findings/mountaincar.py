@@ -7,12 +7,21 @@ from typing import Any
 
 from service.analysis.findings.intervals import FIG_4_17, figure
 from service.analysis.findings.measures import Measured, g, num, p, params_of, same, setting, span, table
-from service.analysis.findings.source import STEP_SIZES, Block, Compared, Load, agreeing, compared, count, read_as
+from service.analysis.findings.source import (
+    LOW_EPSILON,
+    STEP_SIZES,
+    Block,
+    Compared,
+    Load,
+    agreeing,
+    compared,
+    count,
+    read_as,
+)
 from service.analysis.report import Reading, final_rate, first_goal, readings
 
 SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-low-step-truncated",
           "mc-single", "mc-double-ac"]
-LOW_EPSILON = (0, 0.0001, 0.0005, 0.001, 0.005, 0.01)
 
 # the thesis' claims, as its text states them (``thesis_code`` reads them too)
 TRACE = ("Trace decays (fig. 4.11): 5 of 36 pairs not significant, one between two zero-return configurations, "

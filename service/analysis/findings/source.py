@@ -12,6 +12,7 @@ Load = Callable[[str, list[str]], dict[str, SweepData]]  # (results subfolder, s
 Block = Callable[[Load], str]  # a block's text from the sweeps it loads
 
 STEP_SIZES = ["alpha_w", "alpha_theta"]  # the settings of the thesis' algorithm comparisons
+LOW_EPSILON = (0, 0.0001, 0.0005, 0.001, 0.005, 0.01)  # the ε sweeps' values up to 0.01
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ from typing import Any
 from core.thesis_code import THESIS_LABELS
 from service.analysis.findings import cartpole
 from service.analysis.findings.intervals import FIG_4_9, figure
-from service.analysis.findings.measures import Measured, g, num, p, same, significant, span, table
+from service.analysis.findings.measures import Measured, g, p, same, significant, span, table
 from service.analysis.findings.source import Block, Compared, Load, count, read_as
 
 FOLDER = "thesis-code"
@@ -53,15 +53,7 @@ def _avg_reward(m: Measured) -> list[str]:
 
 
 def _epsilon(m: Measured) -> list[str]:
-    low = (0, 0.0001, 0.0005, 0.001, 0.005, 0.01)
-    high = [(e, m.pairs({"epsilon": e}, {"epsilon": low})) for e in (0.1, 0.05)]
-    return [cartpole.EPSILON,
-            f"{len(significant(m.pairs()))} of {len(m.pairs())} significant; "
-            + " and ".join(f"ε {e} ({num(m.mean(epsilon=e), 1)}) differs from {len(significant(rows))} of the "
-                           f"{len(rows)} ε ≤ 0.01" for e, rows in high)
-            + f"; ε ≤ 0.01 alike ({span(m.means(epsilon=low), 1)}; {len(same(m.pairs({'epsilon': low})))} of their "
-            f"{len(m.pairs({'epsilon': low}))} pairs not significant)",
-            "agrees"]
+    return [cartpole.EPSILON, cartpole.epsilon_reading(m, 1), "agrees"]
 
 
 def _low_steps(truncated: Measured, clipped: Measured) -> list[str]:
