@@ -190,6 +190,34 @@ def compare(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray, al
     )
 
 
+@dataclass(frozen=True)
+class Contrast:
+    estimate: float  # the weighted sum of the means
+    se: float
+    df: float | None  # Welch–Satterthwaite's; None without spread
+    p_value: float  # two-sided
+
+
+def contrast(samples: Sequence[Summary], weights: Sequence[float]) -> Contrast | None:
+    """Welch's test that a weighted sum of independent means is zero, with Satterthwaite's
+    degrees of freedom: whether the gap between two settings changes from one agent to another
+    (weights 1, -1, -1, 1) is beyond noise. With two samples and weights 1, -1 it is Welch's
+    t-test. None where a sample diverged or has fewer than two values; without spread in any
+    sample, p is 0 for a non-zero sum and 1 for zero (as ``compare``)."""
+    if len(samples) != len(weights) or not samples:
+        raise ValueError("one weight for each sample")
+    if any(s.mean is None or s.se is None or s.n < 2 for s in samples):
+        return None
+    estimate = math.fsum(w * s.mean for w, s in zip(weights, samples, strict=True))  # type: ignore[operator]
+    parts = [(w * s.se) ** 2 for w, s in zip(weights, samples, strict=True)]  # type: ignore[operator]
+    variance = math.fsum(parts)
+    if variance == 0:
+        return Contrast(estimate, 0.0, None, 0.0 if estimate != 0 else 1.0)
+    df = variance ** 2 / math.fsum(v ** 2 / (s.n - 1) for v, s in zip(parts, samples, strict=True) if v)
+    se = math.sqrt(variance)
+    return Contrast(estimate, se, df, float(2 * stats.t.sf(abs(estimate) / se, df)))
+
+
 def significance_table(
     samples: Mapping[K, Sequence[float] | np.ndarray], alpha: float = 0.05
 ) -> list[tuple[K, K, Comparison]]:

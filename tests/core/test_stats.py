@@ -10,6 +10,7 @@ from scipy import stats as sp
 from core.stats import (
     best,
     compare,
+    contrast,
     curve_summary,
     hedges_g,
     holm,
@@ -150,6 +151,34 @@ def test_hedges_g_is_the_textbook_one():
     pooled = np.sqrt((3 * np.var(a, ddof=1) + 3 * np.var(b, ddof=1)) / 6)
     assert hedges_g(a, b) == pytest.approx((np.mean(a) - np.mean(b)) / pooled * (1 - 3 / (4 * 8 - 9)))
     assert hedges_g([1.0], [2.0, 3.0]) is None and hedges_g([1.0, 1.0], [2.0, 2.0]) is None
+
+
+@pytest.mark.parametrize(("a", "b"), list(samples())[:20])
+def test_a_contrast_of_two_means_is_welchs_t_test(a, b):
+    c = contrast([summarize(a), summarize(b)], [1, -1])
+    assert c.p_value == pytest.approx(sp.ttest_ind(a, b, equal_var=False).pvalue, rel=1e-9)
+    assert c.estimate == pytest.approx(a.mean() - b.mean())
+
+
+def test_a_contrast_of_four_means_is_calibrated_under_its_null():
+    """Small samples of unequal spread whose gaps are equal: the p-values are uniform (a normal
+    approximation in place of Satterthwaite's t is rejected here)."""
+    rng = np.random.default_rng(1)
+    sizes, spreads, weights = (3, 6, 3, 8), (1.0, 4.0, 0.5, 2.0), (1, -1, -1, 1)
+    ps = [contrast([summarize(rng.normal(3.0, s, n)) for n, s in zip(sizes, spreads, strict=True)], weights).p_value
+          for _ in range(4000)]
+    assert sp.kstest(ps, "uniform").pvalue > 0.01
+
+
+def test_a_contrast_without_a_defined_spread():
+    one, diverged = summarize([1.0]), summarize([1.0, math.nan, 2.0])
+    ok = summarize([1.0, 2.0, 3.0])
+    assert contrast([ok, one], [1, -1]) is None and contrast([ok, diverged], [1, -1]) is None
+    flat_a, flat_b = summarize([2.0, 2.0]), summarize([5.0, 5.0, 5.0])
+    assert contrast([flat_a, flat_b], [1, -1]).p_value == 0.0
+    assert contrast([flat_a, flat_a], [1, -1]).p_value == 1.0
+    with pytest.raises(ValueError, match="one weight"):
+        contrast([ok], [1, -1])
 
 
 def test_holm_by_hand():

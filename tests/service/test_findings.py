@@ -8,7 +8,9 @@ from pathlib import Path
 import pytest
 
 from service.analysis.findings import BLOCK, BLOCKS
+from service.analysis.findings.ablation import read_gaps
 from service.analysis.findings.measures import num, p, setting, span, value
+from service.analysis.report import SweepData
 from service.cli.local import committed_sweeps
 from service.cli.main import main
 from service.store.migrate import downgrade, head
@@ -78,3 +80,23 @@ def test_the_prose_formats_numbers_as_written():
     assert value(0.0001) == "1e-4" and value(0.0005) == "5e-4" and value(0.001) == "0.001" and value(0) == "0"
     assert p(2.4e-09) == "2.4e-9" and p(0.2612) == "0.26"
     assert setting("alpha_w=0.0001, alpha_theta=0.01") == "α_w 1e-4, α_θ 0.01"
+
+
+def _two_settings(key: str, first: float, second: float, se: float = 2.0) -> SweepData:
+    """A sweep of a cell of two settings of lambda_w, 30 seeds each, with its own test."""
+    configs = [{"config_id": i, "params": {"lambda_w": lw}, "n": 30, "mean": m, "sd": se * 30 ** 0.5, "se": se,
+                "diverged": 0} for i, (lw, m) in enumerate([(0.9, first), (0.7, second)])]
+    row = {"a": 0, "b": 1, "test": "welch", "p_value": 0.5, "significant": False}
+    return SweepData(key, 0, {"grid": {"lambda_w": [0.9, 0.7]}}, configs, {"rows": [row]}, [], [])
+
+
+def test_a_departure_makes_a_gap_only_by_moving_it_significantly_towards_every_switch_off():
+    sweeps = {"c-code": _two_settings("c-code", -40, -41), "c-all-off": _two_settings("c-all-off", -240, -50),
+              "c-towards": _two_settings("c-towards", -200, -45), "c-away": _two_settings("c-away", -40, -120),
+              "c-noise": _two_settings("c-noise", -42, -40)}
+    cell = read_gaps(lambda folder, keys: {k: sweeps[k] for k in keys}, "c", "lambda_w", ["away", "noise", "towards"])
+    assert (cell.code.size, cell.every_off.size, cell.alone["towards"][0].size) == (-1, 190, 155)
+    assert cell.makers() == ["towards"]
+    change = cell.alone["towards"][1]  # (-45 + 200) - (-41 + 40), four standard errors of 2
+    assert change.estimate == 156 and change.se == pytest.approx(4.0)
+    assert not cell.towards("away") and cell.alone["away"][2] < 0.05  # significant, but away

@@ -4,12 +4,18 @@ cell that carries one of its findings, each of its departures from the text turn
 alone from every switch off (``<cell>on-<switch>``), and every one off (``<cell>-all-off``: the
 correct agent, statistically). Each departure's effect is read by the sweep's own test of its two
 configurations, Holm-adjusted over the cell's departures. Mountain car's cells are quoted in goals
-(steps + total return), as its findings are."""
+(steps + total return), as its findings are.
+
+A finding about a setting (trace decay, a step size) is carried by a cell of two settings: each
+variant's sweep runs the thesis' settings and one other (``<cell>-code``, ``<cell>-all-off``,
+``<cell>-<switch>``), and the finding is the gap between the two (second − first). A departure
+makes it where, off alone, the gap changes from the code's significantly (Welch's test of the
+difference of the two gaps, Holm over the cell's departures) towards every switch off's."""
 
 from typing import Any, NamedTuple
 
 from core import stats
-from service.analysis.findings.measures import Measured, num, p, table
+from service.analysis.findings.measures import GREEK, Measured, num, p, table, value
 from service.analysis.findings.source import Block, Load
 
 FOLDER = "thesis-code-ablation"
@@ -92,6 +98,106 @@ def _makers(load: Load, cell: str, switches: list[str], base: bool, digits: int,
     return "; ".join(out) or "none"
 
 
+class Gap(NamedTuple):
+    """A variant of a cell of two settings: its two configurations and the sweep's own test of them."""
+
+    first: dict[str, Any]
+    second: dict[str, Any]
+    test: dict[str, Any]
+
+    @property
+    def size(self) -> float:
+        return float(self.second["mean"] - self.first["mean"])
+
+    @property
+    def se(self) -> float:
+        return float((self.first["se"] ** 2 + self.second["se"] ** 2) ** 0.5)
+
+
+class Gaps(NamedTuple):
+    """A cell of two settings read: the code, every switch off, and each switch off alone with the
+    change of its gap from the code's (Welch's test) and that test's Holm-adjusted p."""
+
+    setting: str
+    values: tuple[Any, Any]
+    code: Gap
+    every_off: Gap
+    alone: dict[str, tuple[Gap, stats.Contrast | None, float | None]]
+
+    def towards(self, s: str) -> bool:
+        gap = self.alone[s][0]
+        return (self.every_off.size - self.code.size) * (gap.size - self.code.size) > 0
+
+    def makers(self) -> list[str]:
+        """The switches whose removal alone moves the gap significantly towards every switch off's,
+        the largest change first."""
+        made = [s for s, (_, _, holm) in self.alone.items() if holm is not None and holm < 0.05 and self.towards(s)]
+        return sorted(made, key=lambda s: -abs(self.alone[s][0].size - self.code.size))
+
+
+def _summary(config: dict[str, Any]) -> stats.Summary:
+    return stats.summary_of(config["n"], config["mean"], config["sd"], config["diverged"])
+
+
+def read_gaps(load: Load, cell: str, setting: str, switches: list[str]) -> Gaps:
+    keys = [f"{cell}-code", f"{cell}-all-off", *(f"{cell}-{s}" for s in switches)]
+    data = load(FOLDER, keys)
+    first, second = data[keys[0]].spec["grid"][setting]
+
+    def gap(key: str) -> Gap:
+        m = Measured(data[key])
+        [row] = m.pairs({setting: first}, {setting: second})
+        return Gap(m.one(**{setting: first}), m.one(**{setting: second}), row)
+
+    code = gap(keys[0])
+    variants = {s: gap(f"{cell}-{s}") for s in switches}
+    changes = {s: stats.contrast([_summary(c) for c in (code.first, code.second, g.first, g.second)], [1, -1, -1, 1])
+               for s, g in variants.items()}
+    holm = stats.holm([None if c is None else c.p_value for c in changes.values()])
+    alone = {s: (variants[s], changes[s], h) for s, h in zip(switches, holm, strict=True)}
+    return Gaps(setting, (first, second), code, gap(keys[1]), alone)
+
+
+def _gap_shown(g: Gap, digits: int) -> str:
+    return f"{num(g.size, digits)} ± {num(g.se, digits)} ({g.test['test']}, p = {p(g.test['p_value'])})"
+
+
+def _gap_makers(cell: Gaps, digits: int) -> str:
+    return "; ".join(f"`{s}` (gap {num(cell.code.size, digits)} → {num(cell.alone[s][0].size, digits)}, "
+                     f"Holm p = {p(cell.alone[s][2])})" for s in cell.makers()) or "none"
+
+
+def between(cell: str, setting: str, switches: list[str], digits: int = 1) -> Block:
+    """The ablation table of a cell of two settings: the gap between them (second − first) as the
+    code, with every switch off, and with each switch off alone, its change from the code's tested
+    by Welch's test of the two gaps, Holm-adjusted over the cell's switches."""
+    def block(load: Load) -> str:
+        c = read_gaps(load, cell, setting, switches)
+        name = GREEK.get(setting, setting)
+        first, second = (f"{name} {value(v)}" for v in c.values)
+        moved = [f"`{s}` by {num(c.alone[s][0].size - c.code.size, digits)}" for s in c.makers()]
+        lead = (f"The gap from {first} to {second} (the second's mean less the first's), each variant's own test "
+                f"of the two: as the code (every switch on) {_gap_shown(c.code, digits)}; every switch off (the "
+                f"correct agent, statistically) {_gap_shown(c.every_off, digits)}. Each switch turned off alone "
+                f"(as the code otherwise): {len(moved)} of {len(switches)} change the gap significantly (Welch's "
+                f"test of the two gaps, Holm over the {len(switches)}, p < 0.05) towards every switch off's: "
+                f"{'; '.join(moved) or 'none'}.")
+
+        def cells(g: Gap) -> list[str]:
+            return [_shown(g.first, digits), _shown(g.second, digits), num(g.size, digits),
+                    f"{g.test['test']}, {p(g.test['p_value'])}"]
+        rows = [["as the code", *cells(c.code), "", "", ""], ["every switch off", *cells(c.every_off), "", "", ""]]
+        for s in sorted(switches, key=lambda s: -abs(c.alone[s][0].size - c.code.size)):
+            g, change, holm = c.alone[s]
+            rows.append([f"`{s}` off", *cells(g), num(g.size - c.code.size, digits),
+                         f"{p(None if change is None else change.p_value)}, Holm {p(holm)}",
+                         "yes" if c.towards(s) else "no"])
+        header = ["departure", f"{first} (mean ± se)", f"{second} (mean ± se)", "gap", "its test, p",
+                  "change of the gap", "Welch p, Holm", "towards every switch off"]
+        return "\n".join([lead, "", table(header, rows)])
+    return block
+
+
 class Finding(NamedTuple):
     """A row of the summary: the thesis' finding, what the correct agents find, the cell that carries
     it, the switches turned off alone from the code and those turned on alone from every one off."""
@@ -102,6 +208,7 @@ class Finding(NamedTuple):
     off: list[str]
     on: list[str]
     goals: bool = False  # means in goals (mountain car)
+    setting: str = ""  # a cell of two settings: the parameter they differ in
 
 
 def summary(findings: list[Finding], digits: int = 1) -> Block:
@@ -111,10 +218,15 @@ def summary(findings: list[Finding], digits: int = 1) -> Block:
     def block(load: Load) -> str:
         rows = []
         for f in findings:
-            code, every_off, _, _ = _read(load, f.cell, f.off, True, f.goals)
-            rows.append([f.finding, f.correct, f"{_shown(code, digits)} / {_shown(every_off, digits)}",
-                         _makers(load, f.cell, f.off, True, digits, f.goals),
-                         _makers(load, f.cell, f.on, False, digits, f.goals)])
+            if f.setting:
+                cell = read_gaps(load, f.cell, f.setting, f.off)
+                ends = f"gap {_gap_shown(cell.code, digits)} / {_gap_shown(cell.every_off, digits)}"
+                off = _gap_makers(cell, digits)
+            else:
+                code, every_off, _, _ = _read(load, f.cell, f.off, True, f.goals)
+                ends = f"{_shown(code, digits)} / {_shown(every_off, digits)}"
+                off = _makers(load, f.cell, f.off, True, digits, f.goals)
+            rows.append([f.finding, f.correct, ends, off, _makers(load, f.cell, f.on, False, digits, f.goals)])
         return table(["thesis' finding", "correct agents", "the code's agent at the cell: as the code / every "
                       "switch off", "off alone, moves it towards every switch off", "on alone (every other off), "
                       "moves it towards the code"], rows)
