@@ -87,6 +87,18 @@ class Measured:
             return (_matches(pa, where_a) and _matches(pb, b)) or (_matches(pb, where_a) and _matches(pa, b))
         return [r for r in rows if between(r)]
 
+    def groups(self, rows: Iterable[dict[str, Any]]) -> list[list[dict[str, Any]]]:
+        """The configurations joined by the pairs (e.g. those not significant), each group in the
+        sweep's order, the groups by their first; a configuration in no pair is in no group."""
+        joined: dict[int, set[int]] = {}
+        for r in rows:
+            group = joined.get(r["a"], {r["a"]}) | joined.get(r["b"], {r["b"]})
+            for i in group:
+                joined[i] = group
+        by_id = {c["config_id"]: c for c in self.configs()}
+        distinct = {min(g): sorted(g) for g in joined.values()}
+        return [[by_id[i] for i in distinct[k]] for k in sorted(distinct)]
+
     def sharing(self, rows: Iterable[dict[str, Any]], name: str) -> int:
         """How many of the pairs have the same value of ``name``."""
         params = {c["config_id"]: c["params"] for c in self.data.configs}

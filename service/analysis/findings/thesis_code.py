@@ -9,9 +9,9 @@ rows translate back."""
 from typing import Any
 
 from core.thesis_code import THESIS_LABELS
-from service.analysis.findings import cartpole
+from service.analysis.findings import cartpole, mountaincar
 from service.analysis.findings.intervals import FIG_4_9, figure
-from service.analysis.findings.measures import Measured, g, p, same, significant, span, table
+from service.analysis.findings.measures import Measured, g, num, p, same, significant, span, table, value
 from service.analysis.findings.source import Block, Compared, Load, count, read_as
 
 FOLDER = "thesis-code"
@@ -96,4 +96,49 @@ def cartpole_table(load: Load) -> str:
                   "the code gives the thesis' finding"], rows)
 
 
-BLOCKS: dict[str, Block] = {"thesis-code-cartpole-table": cartpole_table}
+def _clusters(m: Measured, name: str) -> str:
+    """The groups of configurations joined by pairs whose test does not separate them (along the
+    one parameter ``name``), with their goals, and those that differ from every other."""
+    ns = same(m.pairs())
+    groups = m.groups(ns)
+    every_pair_alike = all(all(r in ns for r in m.pairs({name: tuple(c["params"][name] for c in group)}))
+                           for group in groups)
+    grouped = {c["config_id"] for group in groups for c in group}
+    shown = [f"{{{', '.join(value(c['params'][name]) for c in group)}}} "
+             f"({span([c['mean'] + m.offset for c in group], 1)})" for group in groups]
+    alone = [f"{value(c['params'][name])} ({num(c['mean'] + m.offset, 1)})"
+             for c in m.configs() if c["config_id"] not in grouped]
+    kind = "in which no pair differs" if every_pair_alike else "joined by pairs that do not differ"
+    return f"{len(groups)} groups {kind}: {' and '.join(shown)}; {', '.join(alone)} differ from every other"
+
+
+def _mc_epsilon(m: Measured) -> list[str]:
+    return [mountaincar.EPSILON,
+            f"{len(same(m.pairs()))} of {len(m.pairs())} not significant; by ε (goals), {_clusters(m, 'epsilon')}",
+            "agrees, to the count and the clusters"]
+
+
+def _mc_avg_reward(m: Measured) -> list[str]:
+    zero = [c for c in m.configs() if c["mean"] + m.offset == 0]
+    pairs = same(m.pairs())
+    between_zero = m.pairs({"alpha_r": tuple(c["params"]["alpha_r"] for c in zero)})
+    best = m.best()
+    return [mountaincar.AVG_REWARD,
+            f"{len(pairs)} of {len(m.pairs())} not significant, {len(same(between_zero))} of them between the "
+            f"zero-return values ({', '.join('α_r ' + value(c['params']['alpha_r']) for c in zero)}: no goal in any of "
+            f"the {zero[0]['n']} seeds); goals by α_r from 1e-4 to 1: "
+            f"{', '.join(num(c['mean'] + m.offset) for c in m.configs())} — the best at {m.setting(best)} "
+            f"({m.shown(best, 1)}), the extreme 1e-4 below it",
+            f"agrees ({len(pairs)} of {len(m.pairs())} against the thesis' 4, one between two zero returns)"]
+
+
+def mountaincar_table(load: Load) -> str:
+    d = load(FOLDER, ["mc-epsilon", "mc-avg-reward"])
+    m = {k: Measured.goals(v) for k, v in d.items()}
+    rows = [_mc_epsilon(m["mc-epsilon"]), _mc_avg_reward(m["mc-avg-reward"])]
+    return table(["thesis (§4.3)", "the thesis' code (`thesis-code/`), in goals", "the code gives the thesis' finding"],
+                 rows)
+
+
+BLOCKS: dict[str, Block] = {"thesis-code-cartpole-table": cartpole_table,
+                            "thesis-code-mountaincar-table": mountaincar_table}
