@@ -167,13 +167,14 @@ def _gap_makers(cell: Gaps, digits: int) -> str:
                      f"Holm p = {p(cell.alone[s][2])})" for s in cell.makers()) or "none"
 
 
-def between(cell: str, setting: str, switches: list[str], digits: int = 1) -> Block:
+def between(cell: str, setting: str, switches: list[str], thesis_name: str = "", digits: int = 1) -> Block:
     """The ablation table of a cell of two settings: the gap between them (second − first) as the
     code, with every switch off, and with each switch off alone, its change from the code's tested
-    by Welch's test of the two gaps, Holm-adjusted over the cell's switches."""
+    by Welch's test of the two gaps, Holm-adjusted over the cell's switches. ``thesis_name``: the
+    parameter as the thesis names it, where the code's agent takes it under another name."""
     def block(load: Load) -> str:
         c = read_gaps(load, cell, setting, switches)
-        name = GREEK.get(setting, setting)
+        name = GREEK.get(thesis_name or setting, thesis_name or setting)
         first, second = (f"{name} {value(v)}" for v in c.values)
         moved = [f"`{s}` by {num(c.alone[s][0].size - c.code.size, digits)}" for s in c.makers()]
         lead = (f"The gap from {first} to {second} (the second's mean less the first's), each variant's own test "
@@ -250,6 +251,22 @@ BLOCKS: dict[str, Block] = {
         Finding("Cart pole (fig. 4.9, ch. 5): the double actor-critic beats single-level at the thesis' settings",
                 "at the thesis' type-level settings the double actor-critic stays near the untrained policy; "
                 "single-level's best is better", "cp-dac", CARTPOLE_DAC_OFF, CARTPOLE_DAC),
+        Finding("Cart pole (fig. 4.2): λ_w does not matter at a given λ_θ (here λ_w 0.9375 against 0.75)",
+                "λ_w 0.9375 is the worst critic decay whatever λ_θ", "cp-lamw", CARTPOLE_DAC_OFF, [],
+                setting="lambda_w"),
+        Finding("Cart pole (fig. 4.3): not very sensitive to the type-level step sizes (here α̂_w 0.001 against "
+                "1e-4)",
+                "very sensitive to α̂_w — but the flag the thesis varied as α̂_w drove the low-level critic in the "
+                "code (its labels), whose step hardly matters with every switch off too: the labels make this finding",
+                "cp-typestep", CARTPOLE_DAC_OFF, [], setting="alpha_w"),
+        Finding("Cart pole (fig. 4.4): high sensitivity to α_r, the peak at 0.05 (here α_r 0.05 against 1e-4)",
+                "little sensitivity: every α_r near the untrained policy", "cp-avgr", CARTPOLE_DAC_OFF, [],
+                setting="alpha_r"),
+        Finding("Cart pole (fig. 4.6): the low-level actor's step matters (here α_θ 0.001 against 0.1)",
+                "hardly any effect of the low-level step sizes — but the flag the thesis varied as α_θ drove the "
+                "type-level critic in the code, whose step matters with every switch off too (a smaller gap)",
+                "cp-lowstep",
+                CARTPOLE_DAC_OFF, [], setting="alpha_w_hat"),
         Finding("Mountain car (fig. 4.15): truncated actors reach no goal except at α_w = 0.1",
                 "truncated CATV reaches the goal at every setting of the figure's grid, as clipped CATV does",
                 "mc-truncated", MOUNTAINCAR_TRUNCATED, ["greedy_nan"], goals=True),
@@ -263,6 +280,11 @@ BLOCKS: dict[str, Block] = {
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
     "ablation-mountaincar-truncated-off": alone("mc-truncated", MOUNTAINCAR_TRUNCATED, base=True, goals=True),
     "ablation-mountaincar-avgreward-off": alone("mc-avgreward", MOUNTAINCAR_AVGREWARD, base=True, goals=True),
+    # the double actor-critic's sweeps store the code's step-size labels (THESIS_LABELS); shown as the thesis' names
+    "ablation-cartpole-trace": between("cp-lamw", "lambda_w", CARTPOLE_DAC_OFF),
+    "ablation-cartpole-type-steps": between("cp-typestep", "alpha_w", CARTPOLE_DAC_OFF, "alpha_w_hat"),
+    "ablation-cartpole-avg-reward": between("cp-avgr", "alpha_r", CARTPOLE_DAC_OFF),
+    "ablation-cartpole-low-steps": between("cp-lowstep", "alpha_w_hat", CARTPOLE_DAC_OFF, "alpha_theta"),
     "ablation-mountaincar-epsilon-off": alone("mc-epsilon", MOUNTAINCAR_AVGREWARD, base=True, goals=True),
     # on mountain car only the one departure that off alone made the finding is turned on alone
     "ablation-mountaincar-truncated-on": alone("mc-truncated", ["greedy_nan"], base=False, goals=True),
