@@ -95,8 +95,8 @@ def test_a_departure_makes_a_gap_only_by_moving_it_significantly_towards_every_s
               "c-towards": _two_settings("c-towards", -200, -45), "c-away": _two_settings("c-away", -40, -120),
               "c-noise": _two_settings("c-noise", -42, -40)}
     cell = read_gaps(lambda folder, keys: {k: sweeps[k] for k in keys}, "c", "lambda_w", ["away", "noise", "towards"])
-    assert (cell.code.size, cell.every_off.size, cell.alone["towards"][0].size) == (-1, 190, 155)
+    assert (cell.code.size, cell.every_off.size, cell.alone["towards"].gap.size) == (-1, 190, 155)
     assert cell.makers() == ["towards"]
-    change = cell.alone["towards"][1]  # (-45 + 200) - (-41 + 40), four standard errors of 2
+    change = cell.alone["towards"].test  # (-45 + 200) - (-41 + 40), four standard errors of 2
     assert change.estimate == 156 and change.se == pytest.approx(4.0)
-    assert not cell.towards("away") and cell.alone["away"][2] < 0.05  # significant, but away
+    assert not cell.towards("away") and cell.alone["away"].holm < 0.05  # significant, but away

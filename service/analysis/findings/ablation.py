@@ -114,25 +114,39 @@ class Gap(NamedTuple):
         return float((self.first["se"] ** 2 + self.second["se"] ** 2) ** 0.5)
 
 
-class Gaps(NamedTuple):
-    """A cell of two settings read: the code, every switch off, and each switch off alone with the
-    change of its gap from the code's (Welch's test) and that test's Holm-adjusted p."""
+class Alone(NamedTuple):
+    """A switch off alone at a cell of two settings: its gap, Welch's test of that gap against the
+    code's, and the test's Holm-adjusted p."""
 
-    setting: str
+    gap: Gap
+    test: stats.Contrast | None
+    holm: float | None
+
+
+class Gaps(NamedTuple):
+    """A cell of two settings read: the code, every switch off, and each switch off alone."""
+
     values: tuple[Any, Any]
     code: Gap
     every_off: Gap
-    alone: dict[str, tuple[Gap, stats.Contrast | None, float | None]]
+    alone: dict[str, Alone]
+
+    def change(self, s: str) -> float:
+        """How far switch ``s`` off alone moves the gap from the code's."""
+        return self.alone[s].gap.size - self.code.size
 
     def towards(self, s: str) -> bool:
-        gap = self.alone[s][0]
-        return (self.every_off.size - self.code.size) * (gap.size - self.code.size) > 0
+        return (self.every_off.size - self.code.size) * self.change(s) > 0
+
+    def by_change(self) -> list[str]:
+        """The switches, the largest change of the gap first."""
+        return sorted(self.alone, key=lambda s: -abs(self.change(s)))
 
     def makers(self) -> list[str]:
         """The switches whose removal alone moves the gap significantly towards every switch off's,
         the largest change first."""
-        made = [s for s, (_, _, holm) in self.alone.items() if holm is not None and holm < 0.05 and self.towards(s)]
-        return sorted(made, key=lambda s: -abs(self.alone[s][0].size - self.code.size))
+        return [s for s in self.by_change()
+                if (holm := self.alone[s].holm) is not None and holm < 0.05 and self.towards(s)]
 
 
 def _summary(config: dict[str, Any]) -> stats.Summary:
@@ -154,8 +168,8 @@ def read_gaps(load: Load, cell: str, setting: str, switches: list[str]) -> Gaps:
     changes = {s: stats.contrast([_summary(c) for c in (code.first, code.second, g.first, g.second)], [1, -1, -1, 1])
                for s, g in variants.items()}
     holm = stats.holm([None if c is None else c.p_value for c in changes.values()])
-    alone = {s: (variants[s], changes[s], h) for s, h in zip(switches, holm, strict=True)}
-    return Gaps(setting, (first, second), code, gap(keys[1]), alone)
+    alone = {s: Alone(variants[s], changes[s], h) for s, h in zip(switches, holm, strict=True)}
+    return Gaps((first, second), code, gap(keys[1]), alone)
 
 
 def _gap_shown(g: Gap, digits: int) -> str:
@@ -163,8 +177,8 @@ def _gap_shown(g: Gap, digits: int) -> str:
 
 
 def _gap_makers(cell: Gaps, digits: int) -> str:
-    return "; ".join(f"`{s}` (gap {num(cell.code.size, digits)} → {num(cell.alone[s][0].size, digits)}, "
-                     f"Holm p = {p(cell.alone[s][2])})" for s in cell.makers()) or "none"
+    return "; ".join(f"`{s}` (gap {num(cell.code.size, digits)} → {num(cell.alone[s].gap.size, digits)}, "
+                     f"Holm p = {p(cell.alone[s].holm)})" for s in cell.makers()) or "none"
 
 
 def between(cell: str, setting: str, switches: list[str], thesis_name: str = "", digits: int = 1) -> Block:
@@ -176,7 +190,7 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
         c = read_gaps(load, cell, setting, switches)
         name = GREEK.get(thesis_name or setting, thesis_name or setting)
         first, second = (f"{name} {value(v)}" for v in c.values)
-        moved = [f"`{s}` by {num(c.alone[s][0].size - c.code.size, digits)}" for s in c.makers()]
+        moved = [f"`{s}` by {num(c.change(s), digits)}" for s in c.makers()]
         lead = (f"The gap from {first} to {second} (the second's mean less the first's), each variant's own test "
                 f"of the two: as the code (every switch on) {_gap_shown(c.code, digits)}; every switch off (the "
                 f"correct agent, statistically) {_gap_shown(c.every_off, digits)}. Each switch turned off alone "
@@ -188,10 +202,10 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
             return [_shown(g.first, digits), _shown(g.second, digits), num(g.size, digits),
                     f"{g.test['test']}, {p(g.test['p_value'])}"]
         rows = [["as the code", *cells(c.code), "", "", ""], ["every switch off", *cells(c.every_off), "", "", ""]]
-        for s in sorted(switches, key=lambda s: -abs(c.alone[s][0].size - c.code.size)):
-            g, change, holm = c.alone[s]
-            rows.append([f"`{s}` off", *cells(g), num(g.size - c.code.size, digits),
-                         f"{p(None if change is None else change.p_value)}, Holm {p(holm)}",
+        for s in c.by_change():
+            g, test, holm = c.alone[s]
+            rows.append([f"`{s}` off", *cells(g), num(c.change(s), digits),
+                         f"{p(None if test is None else test.p_value)}, Holm {p(holm)}",
                          "yes" if c.towards(s) else "no"])
         header = ["departure", f"{first} (mean ± se)", f"{second} (mean ± se)", "gap", "its test, p",
                   "change of the gap", "Welch p, Holm", "towards every switch off"]

@@ -87,6 +87,10 @@ class Measured:
             return (_matches(pa, where_a) and _matches(pb, b)) or (_matches(pb, where_a) and _matches(pa, b))
         return [r for r in rows if between(r)]
 
+    def at_zero(self) -> list[dict[str, Any]]:
+        """The configurations whose mean is zero: in goals (mountain car), no goal in any seed."""
+        return [c for c in self.configs() if c["mean"] + self.offset == 0]
+
     def groups(self, rows: Iterable[dict[str, Any]]) -> list[list[dict[str, Any]]]:
         """The configurations joined by the pairs (e.g. those not significant), each group in the
         sweep's order, the groups by their first; a configuration in no pair is in no group."""

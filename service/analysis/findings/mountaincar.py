@@ -39,9 +39,9 @@ CURVES = ("Learning curves (fig. 4.18): multilevel starts learning much later; a
           "every trial")
 
 
-def at_zero(m: Measured) -> str:
+def _at_zero(m: Measured) -> str:
     """How many configurations never reach the goal (the thesis' "zero return")."""
-    zero = [c for c in m.configs() if c["mean"] + m.offset == 0]
+    zero = m.at_zero()
     return "no configuration at zero" if not zero else f"{len(zero)} configurations at zero"
 
 
@@ -53,7 +53,7 @@ def _trace(m: Measured) -> list[str]:
     ns = same(m.pairs())
     return [TRACE,
             f"{_of(m.pairs())}, {m.sharing(ns, 'lambda_w')} of them between configurations with the same λ_w; "
-            f"{at_zero(m)}. λ_w decides: λ_w = 0 reaches {span(m.means(lambda_w=0))} goals, 0.75 reaches "
+            f"{_at_zero(m)}. λ_w decides: λ_w = 0 reaches {span(m.means(lambda_w=0))} goals, 0.75 reaches "
             f"{span(m.means(lambda_w=0.75))}, 0.9375 only {span(m.means(lambda_w=0.9375))}, whatever λ_θ",
             "agrees; but the λ_w = 0.9375 that the thesis then uses for every other mountain car sweep is by far "
             "CATV's worst here", ""]
@@ -72,7 +72,7 @@ def _epsilon(m: Measured) -> list[str]:
 def _avg_reward(m: Measured) -> list[str]:
     best, worst = m.best(), m.worst()
     return [AVG_REWARD,
-            f"{_of(m.pairs())}; {at_zero(m)}; no trend with the step: {m.setting(best)} best ({m.shown(best)} "
+            f"{_of(m.pairs())}; {_at_zero(m)}; no trend with the step: {m.setting(best)} best ({m.shown(best)} "
             f"goals), {m.setting(worst)} worst ({m.shown(worst)}); α_r = 0.0005, the value of every other mountain "
             f"car sweep: {m.shown(m.one(alpha_r=0.0005))}. All nine ({span(m.means())}) sit near the floor of "
             "λ_w = 0.9375 (above)",
@@ -82,7 +82,7 @@ def _avg_reward(m: Measured) -> list[str]:
 def _clipped(m: Measured) -> list[str]:
     best = m.best()
     return [CLIPPED,
-            f"{at_zero(m)} ({span(m.means())} goals); {len(same(m.pairs()))} of {len(m.pairs())} pairs not "
+            f"{_at_zero(m)} ({span(m.means())} goals); {len(same(m.pairs()))} of {len(m.pairs())} pairs not "
             f"significant; the critic's step decides: α_w ≤ 0.001 reaches {span(m.means(alpha_w=(0.0001, 0.001)))} "
             f"goals, α_w ≥ 0.01 only {span(m.means(alpha_w=(0.01, 0.1)))}, whatever α_θ (best {m.setting(best)}: "
             f"{m.shown(best)})",
@@ -92,7 +92,7 @@ def _clipped(m: Measured) -> list[str]:
 def _truncated(m: Measured, clip: Measured, clipped_vs_truncated: Compared) -> list[str]:
     c = clipped_vs_truncated
     return [TRUNCATED,
-            f"{at_zero(m)} ({span(m.means())} goals); like clipped, the critic's step decides (α_w ≤ 0.001: "
+            f"{_at_zero(m)} ({span(m.means())} goals); like clipped, the critic's step decides (α_w ≤ 0.001: "
             f"{span(m.means(alpha_w=(0.0001, 0.001)))}; α_w = 0.01: {span(m.means(alpha_w=0.01))}; α_w = 0.1 — "
             f"the thesis' only working one — {span(m.means(alpha_w=0.1))}). Truncated vs clipped: significantly "
             f"different at {len(c.settings) - count(c.settings, 'by_test', 'same')} of the {len(c.settings)} "
@@ -239,7 +239,7 @@ def fixed_start(load: Load) -> str:
     clip, single = Measured.goals(d["mc-low-step-clipped-fixed-start"]), Measured.goals(d["mc-single-fixed-start"])
     random_clip, random_single = Measured.goals(d["mc-low-step-clipped"]), Measured.goals(d["mc-single"])
     c = compared("fixed start", d["mc-low-step-clipped-fixed-start"], d["mc-single-fixed-start"])
-    zero = [x for x in clip.configs() if x["mean"] + clip.offset == 0]
+    zero = clip.at_zero()
     return (
         f"It changes little: CATV's best {clip.shown(clip.best())} goals ({num(random_clip.best_mean())} with random "
         f"starts), single-level's best {single.shown(single.best())} ({num(random_single.best_mean())}); single-level "

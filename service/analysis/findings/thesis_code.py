@@ -119,7 +119,7 @@ def _mc_epsilon(m: Measured) -> list[str]:
 
 
 def _mc_avg_reward(m: Measured) -> list[str]:
-    zero = [c for c in m.configs() if c["mean"] + m.offset == 0]
+    zero = m.at_zero()
     pairs = same(m.pairs())
     between_zero = m.pairs({"alpha_r": tuple(c["params"]["alpha_r"] for c in zero)})
     best = m.best()
