@@ -237,24 +237,29 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_findings(args: argparse.Namespace) -> int:
-    from service.analysis.findings import rewrite
+def committed_load(results: Path) -> Callable[[str, list[str]], dict[str, Any]]:
+    """What a findings block reads: a results subfolder's committed sweeps by spec id."""
     from service.cli.local import committed_sweeps
 
-    results = Path(args.results)
-    readme = results / "README.md"
-    if not readme.is_file():
-        print(f"mlsweep findings: no {readme}", file=sys.stderr)
-        return 2
     shared = spec_files([specs_folder() / d for d in ("thesis", "extra", "next", "thesis-code-ablation")])
     own = {"thesis-code": spec_files([specs_folder() / "thesis-code"])}  # the thesis' ids, the code's agents
 
     def load(folder: str, keys: list[str]) -> dict[str, Any]:
         specs = own.get(folder, shared)
         return committed_sweeps(results / folder / "mlsweep.db", {k: specs[k] for k in keys})
+    return load
 
+
+def cmd_findings(args: argparse.Namespace) -> int:
+    from service.analysis.findings import rewrite
+
+    results = Path(args.results)
+    readme = results / "README.md"
+    if not readme.is_file():
+        print(f"mlsweep findings: no {readme}", file=sys.stderr)
+        return 2
     try:
-        text = rewrite(readme, load)
+        text = rewrite(readme, committed_load(results))
     except (KeyError, LookupError) as e:
         print(f"mlsweep findings: {e}", file=sys.stderr)
         return 2

@@ -3,16 +3,17 @@
 something else, or that no code writes, is caught."""
 
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
-from service.analysis.findings import BLOCK, BLOCKS
+from service.analysis.findings import BLOCK, BLOCKS, thesis_code
 from service.analysis.findings.ablation import read_gaps
 from service.analysis.findings.measures import num, p, setting, span, value
 from service.analysis.report import SweepData
 from service.cli.local import committed_sweeps
-from service.cli.main import main
+from service.cli.main import committed_load, main
 from service.store.migrate import downgrade, head
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
@@ -80,6 +81,18 @@ def test_the_prose_formats_numbers_as_written():
     assert value(0.0001) == "1e-4" and value(0.0005) == "5e-4" and value(0.001) == "0.001" and value(0) == "0"
     assert p(2.4e-09) == "2.4e-9" and p(0.2612) == "0.26"
     assert setting("alpha_w=0.0001, alpha_theta=0.01") == "α_w 1e-4, α_θ 0.01"
+
+
+def test_a_row_of_a_long_run_shows_once_its_sweeps_are_finished_and_the_rest_are_named():
+    def load(folder: str, keys: list[str]) -> dict[str, SweepData]:
+        found = committed_load(RESULTS)(folder, keys)
+        avg = found["mc-avg-reward"]  # finished; one of its configurations a seed short
+        configs = [{**c, "n": c["n"] - 1} if i == 0 else c for i, c in enumerate(avg.configs)]
+        return {**found, "mc-avg-reward": replace(avg, configs=configs)}
+    text = thesis_code.mountaincar_table(load)
+    assert "ε of CATV (fig. 4.12)" in text and "Average-reward step (fig. 4.13)" not in text
+    assert "Not yet finished: " in text and "mc-avg-reward (269 of 270 trials)" in text
+    assert "mc-epsilon (" not in text
 
 
 def _two_settings(key: str, first: float, second: float, se: float = 2.0) -> SweepData:

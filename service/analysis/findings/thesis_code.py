@@ -6,13 +6,15 @@ Settings are named as the thesis names them. Its double actor-critic's step-size
 the other level in the code (``THESIS_LABELS``): the sweeps store what the code took, and these
 rows translate back."""
 
+from collections.abc import Callable
 from typing import Any
 
 from core.thesis_code import THESIS_LABELS
 from service.analysis.findings import cartpole, mountaincar
 from service.analysis.findings.intervals import FIG_4_9, figure
-from service.analysis.findings.measures import Measured, g, num, p, same, significant, span, table, value
+from service.analysis.findings.measures import GREEK, Measured, g, num, p, same, significant, span, table, value
 from service.analysis.findings.source import Block, Compared, Load, count, read_as
+from service.analysis.report import SweepData
 
 FOLDER = "thesis-code"
 LABELS = THESIS_LABELS["thesis_double_ac"]
@@ -132,12 +134,66 @@ def _mc_avg_reward(m: Measured) -> list[str]:
             f"agrees ({len(pairs)} of {len(m.pairs())} against the thesis' 4, one between two zero returns)"]
 
 
+def _zero_settings(m: Measured, row: str, column: str) -> str:
+    """The configurations at no goal, by the value of ``row`` ("α_w 1e-4: α_θ 1e-4, 0.001")."""
+    zero = m.at_zero()
+    return "; ".join(f"{GREEK[row]} {value(r)}: {GREEK[column]} "
+                     + ", ".join(value(c["params"][column]) for c in zero if c["params"][row] == r)
+                     for r in sorted({c["params"][row] for c in zero}))
+
+
+def _mc_clipped(m: Measured) -> list[str]:
+    zero = {c["config_id"] for c in m.at_zero()}
+    ns = same(m.pairs())
+    among = [r for r in ns if r["a"] in zero and r["b"] in zero]
+    joined = [r for r in ns if (r["a"] in zero) != (r["b"] in zero)]
+    rest = [r for r in ns if r["a"] not in zero and r["b"] not in zero]
+    by_id = {c["config_id"]: c for c in m.configs()}
+    partners = sorted({r["a"] if r["b"] in zero else r["b"] for r in joined})
+    groups = " and ".join("{" + "; ".join(m.setting(c) for c in group) + "} ("
+                          + span([c["mean"] + m.offset for c in group], 1) + ")" for group in m.groups(rest))
+    return [mountaincar.CLIPPED,
+            f"{len(zero)} of {len(m.configs())} settings at no goal in any of the {m.configs()[0]['n']} seeds "
+            f"({_zero_settings(m, 'alpha_w', 'alpha_theta')}); {len(ns)} of {len(m.pairs())} pairs not significant: "
+            f"{len(among)} between those, {len(joined)} between one of them and "
+            f"{', '.join(f'{m.setting(by_id[i])} ({m.shown(by_id[i], 1)})' for i in partners)}, {len(rest)} among "
+            f"the others, which they join into {groups}",
+            _against(FIG_4_14, (len(zero), len(among), len(joined), len(partners), len(rest)))]
+
+
+# fig. 4.14 in the thesis' text: 8 settings at zero return, the 28 pairs among them, 8 more between them and
+# one other setting, 10 among five others
+FIG_4_14 = (8, 28, 8, 1, 10)
+
+
+def _against(thesis: tuple[int, ...], code: tuple[int, ...]) -> str:
+    zero, among, joined, partners, rest = thesis
+    counts = (f"the thesis' {zero} at zero and {among} + {joined} + {rest} pairs not significant, the {joined} with "
+              f"{partners} other setting")
+    return f"agrees, to every count ({counts})" if code == thesis else f"differs from the counts ({counts})"
+
+
+def _finished(data: SweepData) -> bool:
+    """Whether every configuration of a sweep has all its seeds (a sweep of the long run may not yet)."""
+    return all(c["n"] == data.spec["seeds"] for c in data.configs)
+
+
+# the table's rows, each with the sweeps it reads, in the thesis' order; a row is shown once they are finished
+MOUNTAINCAR_ROWS: list[tuple[list[str], Callable[..., list[str]]]] = [
+    (["mc-epsilon"], _mc_epsilon), (["mc-avg-reward"], _mc_avg_reward), (["mc-low-step-clipped"], _mc_clipped)]
+MOUNTAINCAR_SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-low-step-truncated",
+                      "mc-single"]
+
+
 def mountaincar_table(load: Load) -> str:
-    d = load(FOLDER, ["mc-epsilon", "mc-avg-reward"])
-    m = {k: Measured.goals(v) for k, v in d.items()}
-    rows = [_mc_epsilon(m["mc-epsilon"]), _mc_avg_reward(m["mc-avg-reward"])]
-    return table(["thesis (§4.3)", "the thesis' code (`thesis-code/`), in goals", "the code gives the thesis' finding"],
-                 rows)
+    d = load(FOLDER, MOUNTAINCAR_SWEEPS)
+    rows = [row(*(Measured.goals(d[k]) for k in keys)) for keys, row in MOUNTAINCAR_ROWS
+            if all(_finished(d[k]) for k in keys)]
+    running = [f"{k} ({sum(c['n'] for c in d[k].configs):,} of {len(d[k].configs) * d[k].spec['seeds']:,} trials)"
+               for k in MOUNTAINCAR_SWEEPS if not _finished(d[k])]
+    shown = table(["thesis (§4.3)", "the thesis' code (`thesis-code/`), in goals",
+                   "the code gives the thesis' finding"], rows)
+    return shown + (f"\n\nNot yet finished: {', '.join(running)}." if running else "")
 
 
 BLOCKS: dict[str, Block] = {"thesis-code-cartpole-table": cartpole_table,
