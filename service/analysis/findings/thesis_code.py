@@ -158,19 +158,37 @@ def _mc_clipped(m: Measured) -> list[str]:
             f"{len(among)} between those, {len(joined)} between one of them and "
             f"{', '.join(f'{m.setting(by_id[i])} ({m.shown(by_id[i], 1)})' for i in partners)}, {len(rest)} among "
             f"the others, which they join into {groups}",
-            _against(FIG_4_14, (len(zero), len(among), len(joined), len(partners), len(rest)))]
+            _against((len(zero), len(among), len(joined), len(partners), len(rest)), (8, 28, 8, 1, 10),
+                     "the thesis' 8 at zero and 28 + 8 + 10 pairs not significant, the 8 with one other setting")]
 
 
-# fig. 4.14 in the thesis' text: 8 settings at zero return, the 28 pairs among them, 8 more between them and
-# one other setting, 10 among five others
-FIG_4_14 = (8, 28, 8, 1, 10)
-
-
-def _against(thesis: tuple[int, ...], code: tuple[int, ...]) -> str:
-    zero, among, joined, partners, rest = thesis
-    counts = (f"the thesis' {zero} at zero and {among} + {joined} + {rest} pairs not significant, the {joined} with "
-              f"{partners} other setting")
+def _against(code: tuple[Any, ...], thesis: tuple[Any, ...], counts: str) -> str:
+    """A verdict on counts the thesis' text states (``counts`` says them)."""
     return f"agrees, to every count ({counts})" if code == thesis else f"differs from the counts ({counts})"
+
+
+def _mc_trace(m: Measured) -> list[str]:
+    zero = {c["config_id"] for c in m.at_zero()}
+    ns = same(m.pairs())
+    among = [r for r in ns if r["a"] in zero and r["b"] in zero]
+    rest = [r for r in ns if r not in among]
+    by = {lam: span(m.means(lambda_w=lam), 1) for lam in (0, 0.75, 0.9375)}
+    return [mountaincar.TRACE,
+            f"{len(ns)} of {len(m.pairs())} not significant, {len(among)} of them between two of the {len(zero)} "
+            f"configurations at no goal, {m.sharing(rest, 'lambda_w')} of the other {len(rest)} with the same λ_w; "
+            f"by λ_w, whatever λ_θ: 0 reaches {by[0]} goals, 0.75 {by[0.75]}, 0.9375 {by[0.9375]}",
+            _against((len(zero), len(ns), len(among), len(rest), m.sharing(rest, "lambda_w")), (2, 5, 1, 4, 4),
+                     "the thesis' 5 of 36, one between its two zero returns, the other 4 with the same λ_w")]
+
+
+def _mc_truncated(m: Measured) -> list[str]:
+    zero = m.at_zero()
+    by = "; ".join(f"α_w {value(w)}: {span(m.means(alpha_w=w), 1)}" for w in (0.0001, 0.001, 0.01, 0.1))
+    return [mountaincar.TRUNCATED,
+            f"{len(zero)} of {len(m.configs())} settings at no goal in any seed; goals by α_w, whatever α_θ: {by}",
+            _against(tuple(sorted(c["config_id"] for c in zero)),
+                     tuple(sorted(c["config_id"] for c in m.configs() if c["params"]["alpha_w"] != 0.1)),
+                     "the thesis' zero return at every setting but those of α_w 0.1")]
 
 
 def _finished(data: SweepData) -> bool:
@@ -180,7 +198,8 @@ def _finished(data: SweepData) -> bool:
 
 # the table's rows, each with the sweeps it reads, in the thesis' order; a row is shown once they are finished
 MOUNTAINCAR_ROWS: list[tuple[list[str], Callable[..., list[str]]]] = [
-    (["mc-epsilon"], _mc_epsilon), (["mc-avg-reward"], _mc_avg_reward), (["mc-low-step-clipped"], _mc_clipped)]
+    (["mc-trace"], _mc_trace), (["mc-epsilon"], _mc_epsilon), (["mc-avg-reward"], _mc_avg_reward),
+    (["mc-low-step-clipped"], _mc_clipped), (["mc-low-step-truncated"], _mc_truncated)]
 MOUNTAINCAR_SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-low-step-truncated",
                       "mc-single"]
 
