@@ -10,7 +10,7 @@ import pytest
 
 from service.analysis.findings import BLOCK, BLOCKS, thesis_code
 from service.analysis.findings.ablation import read_gaps
-from service.analysis.findings.measures import num, p, setting, span, value
+from service.analysis.findings.measures import Measured, num, p, setting, span, value
 from service.analysis.report import SweepData
 from service.cli.local import committed_sweeps
 from service.cli.main import committed_load, main
@@ -93,6 +93,18 @@ def test_a_row_of_a_long_run_shows_once_its_sweeps_are_finished_and_the_rest_are
     assert "ε of CATV (fig. 4.12)" in text and "Average-reward step (fig. 4.13)" not in text
     assert "Not yet finished: " in text and "mc-avg-reward (269 of 270 trials)" in text
     assert "mc-epsilon (" not in text
+
+
+def test_the_code_rows_verdicts_are_read_from_the_counts_not_typed():
+    """Fed a correct agent's sweeps (``mountaincar/``), which do not show the thesis' counts, every row of
+    the code's mountain car table that judges by counts says so."""
+    d = {k: Measured.goals(v) for k, v in committed_load(RESULTS)("mountaincar", [
+        "mc-trace", "mc-low-step-clipped", "mc-low-step-truncated", "mc-single"]).items()}
+    rows = [thesis_code._mc_trace(d["mc-trace"]), thesis_code._mc_clipped(d["mc-low-step-clipped"]),
+            thesis_code._mc_truncated(d["mc-low-step-truncated"]),
+            thesis_code._mc_multilevel(d["mc-low-step-clipped"], d["mc-low-step-truncated"], d["mc-single"])]
+    assert all(verdict.startswith("differs from the counts (the thesis' ") for _, _, verdict in rows)
+    assert "0 of 16 settings at no goal" in rows[2][1]  # correct truncated CATV reaches the goal everywhere
 
 
 def _two_settings(key: str, first: float, second: float, se: float = 2.0) -> SweepData:

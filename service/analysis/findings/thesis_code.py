@@ -11,9 +11,22 @@ from typing import Any
 
 from core.thesis_code import THESIS_LABELS
 from service.analysis.findings import cartpole, mountaincar
-from service.analysis.findings.intervals import FIG_4_9, figure
-from service.analysis.findings.measures import GREEK, Measured, g, num, p, same, significant, span, table, value
-from service.analysis.findings.source import Block, Compared, Load, count, read_as
+from service.analysis.findings.intervals import FIG_4_9, FIG_4_17, figure
+from service.analysis.findings.measures import (
+    GREEK,
+    Measured,
+    g,
+    num,
+    p,
+    params_of,
+    same,
+    setting,
+    significant,
+    span,
+    table,
+    value,
+)
+from service.analysis.findings.source import Block, Compared, Load, compared, count, read_as
 from service.analysis.report import SweepData
 
 FOLDER = "thesis-code"
@@ -158,13 +171,13 @@ def _mc_clipped(m: Measured) -> list[str]:
             f"{len(among)} between those, {len(joined)} between one of them and "
             f"{', '.join(f'{m.setting(by_id[i])} ({m.shown(by_id[i], 1)})' for i in partners)}, {len(rest)} among "
             f"the others, which they join into {groups}",
-            _against((len(zero), len(among), len(joined), len(partners), len(rest)), (8, 28, 8, 1, 10),
+            _against((len(zero), len(among), len(joined), len(partners), len(rest)) == (8, 28, 8, 1, 10),
                      "the thesis' 8 at zero and 28 + 8 + 10 pairs not significant, the 8 with one other setting")]
 
 
-def _against(code: tuple[Any, ...], thesis: tuple[Any, ...], counts: str) -> str:
+def _against(agrees: bool, counts: str) -> str:
     """A verdict on counts the thesis' text states (``counts`` says them)."""
-    return f"agrees, to every count ({counts})" if code == thesis else f"differs from the counts ({counts})"
+    return f"agrees, to every count ({counts})" if agrees else f"differs from the counts ({counts})"
 
 
 def _mc_trace(m: Measured) -> list[str]:
@@ -177,7 +190,7 @@ def _mc_trace(m: Measured) -> list[str]:
             f"{len(ns)} of {len(m.pairs())} not significant, {len(among)} of them between two of the {len(zero)} "
             f"configurations at no goal, {m.sharing(rest, 'lambda_w')} of the other {len(rest)} with the same λ_w; "
             f"by λ_w, whatever λ_θ: 0 reaches {by[0]} goals, 0.75 {by[0.75]}, 0.9375 {by[0.9375]}",
-            _against((len(zero), len(ns), len(among), len(rest), m.sharing(rest, "lambda_w")), (2, 5, 1, 4, 4),
+            _against((len(zero), len(ns), len(among), len(rest), m.sharing(rest, "lambda_w")) == (2, 5, 1, 4, 4),
                      "the thesis' 5 of 36, one between its two zero returns, the other 4 with the same λ_w")]
 
 
@@ -186,9 +199,39 @@ def _mc_truncated(m: Measured) -> list[str]:
     by = "; ".join(f"α_w {value(w)}: {span(m.means(alpha_w=w), 1)}" for w in (0.0001, 0.001, 0.01, 0.1))
     return [mountaincar.TRUNCATED,
             f"{len(zero)} of {len(m.configs())} settings at no goal in any seed; goals by α_w, whatever α_θ: {by}",
-            _against(tuple(sorted(c["config_id"] for c in zero)),
-                     tuple(sorted(c["config_id"] for c in m.configs() if c["params"]["alpha_w"] != 0.1)),
+            _against(zero == [c for c in m.configs() if c["params"]["alpha_w"] != 0.1],
                      "the thesis' zero return at every setting but those of α_w 0.1")]
+
+
+# fig. 4.17 in the thesis' text: the settings where two of the agents do not differ significantly, the
+# comparisons of identical samples (both at zero return: no test) aside; best against best every pair differs
+FIG_4_17_SAME = {"mc-low-step-clipped": {"α_w 0.01, α_θ 0.1", "α_w 0.1, α_θ 0.1"},
+                 "mc-low-step-truncated": {"α_w 0.1, α_θ 0.1"}, "mc-low-step-clipped/mc-low-step-truncated":
+                 {"α_w 1e-4, α_θ 0.1"}}
+
+
+def _mc_multilevel(clip: Measured, trunc: Measured, single: Measured) -> list[str]:
+    agents = {m.data.key: m for m in (clip, trunc, single)}
+    parts, alike, best_differ = [], {}, []
+    for c in (compared(title, agents[a].data, agents[b].data) for title, a, b in FIG_4_17[1]):
+        a, b = agents[c.a], agents[c.b]
+        identical = [r for r in c.settings if a.mean(**params_of(r.setting)) == b.mean(**params_of(r.setting)) == 0]
+        same_here = [setting(r.setting) for r in c.settings if r.by_test == "same" and r not in identical]
+        alike[c.a if c.b == single.data.key else f"{c.a}/{c.b}"] = set(same_here)
+        best_differ.append(c.best.by_test != "same")
+        first, second = c.title.split(" (")[0].split(" vs ")
+        parts.append(f"{first.lower()} vs {second}: {first.lower()} better at {count(c.settings, 'by_test', 'A')} of "
+                     f"{len(c.settings)} settings, {second} at {count(c.settings, 'by_test', 'B')}, not significantly "
+                     f"different at {len(same_here)} ({'; '.join(same_here) or 'none'})"
+                     + (f", {len(identical)} more both at no goal in every seed" if identical else "")
+                     + f"; best against best p = {p(c.best.comparison.p_value)}")
+    return [mountaincar.MULTILEVEL,
+            ". ".join(parts) + f". The best: single-level {single.shown(single.best())} goals, clipped "
+            f"{clip.shown(clip.best())}, truncated {trunc.shown(trunc.best())}",
+            _against(alike == FIG_4_17_SAME and all(best_differ),
+                     "the thesis' settings not significant — clipped and single-level at α_w 0.01 and 0.1 "
+                     "with α_θ 0.1, truncated and single-level at α_w 0.1, α_θ 0.1, clipped and truncated at "
+                     "α_w 1e-4, α_θ 0.1 — identical samples aside, and every best against best significant")]
 
 
 def _finished(data: SweepData) -> bool:
@@ -199,7 +242,8 @@ def _finished(data: SweepData) -> bool:
 # the table's rows, each with the sweeps it reads, in the thesis' order; a row is shown once they are finished
 MOUNTAINCAR_ROWS: list[tuple[list[str], Callable[..., list[str]]]] = [
     (["mc-trace"], _mc_trace), (["mc-epsilon"], _mc_epsilon), (["mc-avg-reward"], _mc_avg_reward),
-    (["mc-low-step-clipped"], _mc_clipped), (["mc-low-step-truncated"], _mc_truncated)]
+    (["mc-low-step-clipped"], _mc_clipped), (["mc-low-step-truncated"], _mc_truncated),
+    (["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], _mc_multilevel)]
 MOUNTAINCAR_SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-low-step-truncated",
                       "mc-single"]
 
