@@ -289,7 +289,11 @@ BLOCKS: dict[str, Block] = {
                 "mc-avgreward", MOUNTAINCAR_AVGREWARD, ["greedy_nan"], goals=True),
         Finding("Mountain car (fig. 4.12): CATV at the low ε 0, 1e-4 and 5e-4 a cluster at (almost) no goal",
                 "clipped CATV reaches the goal at every ε of the figure, the low ones hundreds of times or more",
-                "mc-epsilon", MOUNTAINCAR_AVGREWARD, [], goals=True)]),
+                "mc-epsilon", MOUNTAINCAR_AVGREWARD, ["greedy_nan"], goals=True),
+        Finding("Mountain car (fig. 4.14): clipped CATV at 8 of its 16 step-size settings at zero return (here "
+                "α_w 0.001, α_θ 0.001)",
+                "clipped CATV reaches the goal at every setting of the figure's grid",
+                "mc-clipped", MOUNTAINCAR_AVGREWARD, ["greedy_nan"], goals=True)]),
     "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
     "ablation-mountaincar-truncated-off": alone("mc-truncated", MOUNTAINCAR_TRUNCATED, base=True, goals=True),
@@ -300,7 +304,10 @@ BLOCKS: dict[str, Block] = {
     "ablation-cartpole-avg-reward": between("cp-avgr", "alpha_r", CARTPOLE_DAC_OFF),
     "ablation-cartpole-low-steps": between("cp-lowstep", "alpha_w_hat", CARTPOLE_DAC_OFF, "alpha_theta"),
     "ablation-mountaincar-epsilon-off": alone("mc-epsilon", MOUNTAINCAR_AVGREWARD, base=True, goals=True),
+    "ablation-mountaincar-clipped-off": alone("mc-clipped", MOUNTAINCAR_AVGREWARD, base=True, goals=True),
     # on mountain car only the one departure that off alone made the finding is turned on alone
     "ablation-mountaincar-truncated-on": alone("mc-truncated", ["greedy_nan"], base=False, goals=True),
     "ablation-mountaincar-avgreward-on": alone("mc-avgreward", ["greedy_nan"], base=False, goals=True),
+    "ablation-mountaincar-epsilon-on": alone("mc-epsilon", ["greedy_nan"], base=False, goals=True),
+    "ablation-mountaincar-clipped-on": alone("mc-clipped", ["greedy_nan"], base=False, goals=True),
 }
