@@ -11,7 +11,7 @@ the final 10 % of steps and (mountain car) the step by which the first goal was 
 """
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -46,6 +46,9 @@ class SweepData:
     significance: dict[str, Any]  # /significance
     curves: list[dict[str, Any]]  # /curves
     trials: list[dict[str, Any]]  # /trials
+    # each done trial's curve by trial id, where the source gives them (the committed databases read in
+    # process do, for the findings; a report over HTTP does not need them)
+    trial_curves: dict[int, np.ndarray] = field(default_factory=dict)
 
 
 def fetch(client: Source, key: str, sweep_id: int, alpha: float = 0.05) -> SweepData:
@@ -188,6 +191,24 @@ def first_goal(mean: Sequence[float], steps: int) -> int | None:
     points = _checkpoints(m, steps)
     reached = points + m * points > 0.5
     return int(points[np.argmax(reached)]) if reached.any() else None
+
+
+def deepest_dip(curve: Sequence[float] | np.ndarray, steps: int, stretches: int = 20) -> float:
+    """How far a trial's reward rate falls and recovers at its worst: the return of each of
+    ``stretches`` equal stretches of the trial (from its curve, the mean return per step so far, at
+    the last point in each), and of every stretch the lesser of the best before it and the best
+    after it, less its own; the largest of these, 0 for a curve that never falls and recovers. On
+    mountain car a stretch's goals are its steps plus its return, so the depth is the same in goals."""
+    m = np.asarray(curve, dtype=float)
+    points = _checkpoints(m, steps)
+    ends = np.searchsorted(points, np.arange(1, stretches + 1) * steps // stretches, side="right") - 1
+    if len(m) < stretches or len(set(ends)) < stretches:
+        raise ValueError(f"a curve of {len(m)} points has no {stretches} stretches")
+    totals = m[ends] * points[ends]
+    gained = np.diff(np.concatenate([[0.0], totals]))
+    before = np.maximum.accumulate(gained)[:-2]
+    after = np.maximum.accumulate(gained[::-1])[::-1][2:]
+    return float(max(0.0, (np.minimum(before, after) - gained[1:-1]).max()))
 
 
 def extra_measures(data: SweepData) -> str:

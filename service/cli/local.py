@@ -9,10 +9,12 @@ Ray, while it is open.
 import json
 from collections.abc import Callable, Iterator
 from contextlib import closing, contextmanager
+from dataclasses import replace
 from functools import cache
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from sqlalchemy import select
 
 from service.analysis.report import SweepData, fetch
@@ -68,6 +70,10 @@ class LocalService:
             params = pages.sweep_params(session=session, sweep_id=sweep_id)
         return [pages.trial_fields(t, params[t.config_id]) for t in pages.all_trials(self.store.read, sweep_id)]
 
+    def trial_curves(self, sweep_id: int) -> dict[int, np.ndarray]:
+        with self.store.read() as session:
+            return results.trial_curves(session=session, sweep_id=sweep_id)
+
 
 @contextmanager
 def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService]:
@@ -107,5 +113,6 @@ def _read_committed(db: Path, mtime_ns: int, size: int,
             ids = [sid for sid, spec in stored if spec == wanted]
             if not ids:
                 raise LookupError(f"{db} has no sweep of {path}")
-            out[key] = fetch(reader, key, ids[-1])
+            # with each trial's curve: the committed databases are read in process, the curves as stored
+            out[key] = replace(fetch(reader, key, ids[-1]), trial_curves=reader.trial_curves(ids[-1]))
         return out

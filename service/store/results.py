@@ -217,6 +217,14 @@ def curves(*, session: Session, sweep_id: int, configs: tuple[int, ...] | None =
     return out
 
 
+def trial_curves(*, session: Session, sweep_id: int) -> dict[int, np.ndarray]:
+    """Each done trial's learning curve, by trial id (a curve's shape is read from its trials,
+    not from the means)."""
+    rows = session.execute(select(Trial.id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+                           .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done)).all()
+    return {tid: np.frombuffer(blob, dtype="<f8") for tid, blob in rows}
+
+
 def chosen_samples(samples: list[ConfigSamples], configs: tuple[int, ...], sweep_id: int) -> list[ConfigSamples]:
     """The samples of ``configs`` (in the sweep's order), or a 404 naming those not in it."""
     check_known(configs, {s.config_id for s in samples}, sweep_id)

@@ -6,9 +6,10 @@ import shutil
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from service.analysis.findings import BLOCK, BLOCKS, thesis_code
+from service.analysis.findings import BLOCK, BLOCKS, ablation, thesis_code
 from service.analysis.findings.ablation import read_gaps
 from service.analysis.findings.measures import Measured, num, p, setting, span, value
 from service.analysis.report import SweepData
@@ -105,6 +106,38 @@ def test_the_code_rows_verdicts_are_read_from_the_counts_not_typed():
             thesis_code._mc_multilevel(d["mc-low-step-clipped"], d["mc-low-step-truncated"], d["mc-single"])]
     assert all(verdict.startswith("differs from the counts (the thesis' ") for _, _, verdict in rows)
     assert "0 of 16 settings at no goal" in rows[2][1]  # correct truncated CATV reaches the goal everywhere
+
+
+def _dipping(key: str, switch: str, depths: list[float]) -> SweepData:
+    """A mountain car sweep of ``switch`` as the code and off (or, ``switch`` empty, every switch off),
+    30 seeds a configuration, each trial's goals per 1,000 steps rising to 40, falling by its depth
+    and back (``depths``: the first configuration's, then the second's, in turn)."""
+    rng = np.random.default_rng(len(key))
+    values = [True, False] if switch else [False]
+    configs = [{"config_id": i, "params": {switch or "all": v}, "n": 30, "mean": -19_500.0, "se": 1.0}
+               for i, v in enumerate(values)]
+    trials, curves = [], {}
+    for i, depth in enumerate(depths[:len(values)]):
+        for seed in range(30):
+            goals = [0, 10, 20, 40, 40 - depth * rng.uniform(0.8, 1.0), 40, 40] + [40] * 13
+            rewards = -np.ones(20_000)
+            for k, n in enumerate(goals):
+                rewards[k * 1000:k * 1000 + round(n)] = 0.0
+            tid = 100 * i + seed
+            trials.append({"trial_id": tid, "config_id": i, "status": "done"})
+            curves[tid] = np.cumsum(rewards)[np.arange(1, 201) * 100 - 1] / (np.arange(1, 201) * 100)
+    spec = {"steps": 20_000, "grid": {switch or "all": values}}
+    return SweepData(key, 0, spec, configs, {"rows": []}, [], trials, curves)
+
+
+def test_a_departure_makes_a_dip_only_by_changing_the_trials_depths_significantly():
+    sweeps = {"d-flat": _dipping("d-flat", "flat", [30, 0]), "d-noise": _dipping("d-noise", "noise", [30, 30]),
+              "d-all-off": _dipping("d-all-off", "", [0])}
+    text = ablation.dips("d", ["flat", "noise"])(lambda folder, keys: {k: sweeps[k] for k in keys})
+    lead, _, _, _, flat, noise = text.splitlines()
+    assert "1 of 2 change the depth significantly" in lead and "`flat` by −" in lead and "`noise` by" not in lead
+    assert flat.startswith("| `flat` | 0.0 ± 0.0 |") and flat.endswith("| yes | 500.0 ± 1.0 |")  # goals: steps + return
+    assert noise.startswith("| `noise` |") and "the goals per 1,000 steps" in lead
 
 
 def _two_settings(key: str, first: float, second: float, se: float = 2.0) -> SweepData:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy import stats as sp
 
-from service.analysis.report import SweepData, algorithm_comparison, extra_measures
+from service.analysis.report import SweepData, algorithm_comparison, deepest_dip, extra_measures
 
 
 def curve_of(rewards: np.ndarray, points: int) -> list[float]:
@@ -33,6 +33,27 @@ def test_reward_rate_of_the_final_tenth_and_the_first_goal():
     final_tenth = rewards[900:].mean()  # by hand: 99 steps of -1 and one goal in the last 100
     assert f"| {final_tenth:.4f} |" in row and final_tenth == pytest.approx(-0.99)
     assert "≤ 400" in row  # the first checkpoint (every 50 steps) after the goal at step 351 is step 400
+
+
+def rewards_of(goals_per_stretch: list[int], stretch: int) -> np.ndarray:
+    """Mountain car's rewards with that many goals in each stretch of ``stretch`` steps."""
+    rewards = -np.ones(len(goals_per_stretch) * stretch)
+    for i, n in enumerate(goals_per_stretch):
+        rewards[i * stretch:i * stretch + n] = 0.0
+    return rewards
+
+
+def test_the_deepest_dip_is_the_fall_and_recovery_of_the_goals_per_stretch_by_hand():
+    stretch = 100  # 20 stretches of 100 steps, a curve point every 25 steps
+    # a rise, a fall to 2, a recovery to 30: the stretch at 2 has the best 40 before it and 30 after
+    rising = [0, 5, 10, 20, 40, 12, 2, 9, 30, 30] + [25] * 10
+    assert deepest_dip(curve_of(rewards_of(rising, stretch), 80), 20 * stretch) == pytest.approx(30 - 2)
+    # an agent that learns and then unlearns for good has no dip (nothing after recovers), nor one that only learns
+    unlearning = [0, 10, 30, 40] + [40 - 2 * i for i in range(16)]
+    assert deepest_dip(curve_of(rewards_of(unlearning, stretch), 80), 20 * stretch) == 0.0
+    assert deepest_dip(curve_of(rewards_of(list(range(20)), stretch), 80), 20 * stretch) == 0.0
+    with pytest.raises(ValueError, match="no 20 stretches"):
+        deepest_dip(curve_of(rewards_of(rising, stretch), 10), 20 * stretch)
 
 
 def test_the_comparison_table_is_scipy_holm_and_hedges_by_hand():

@@ -14,9 +14,12 @@ difference of the two gaps, Holm over the cell's departures) towards every switc
 
 from typing import Any, NamedTuple
 
+import numpy as np
+
 from core import stats
 from service.analysis.findings.measures import GREEK, Measured, num, p, table, value
 from service.analysis.findings.source import Block, Load
+from service.analysis.report import SweepData, deepest_dip
 
 FOLDER = "thesis-code-ablation"
 
@@ -209,6 +212,57 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
                          "yes" if c.towards(s) else "no"])
         header = ["departure", f"{first} (mean ± se)", f"{second} (mean ± se)", "gap", "its test, p",
                   "change of the gap", "Welch p, Holm", "towards every switch off"]
+        return "\n".join([lead, "", table(header, rows)])
+    return block
+
+
+def _dips(data: SweepData, config: dict[str, Any]) -> list[float]:
+    """The depth of each of a configuration's trials' worst fall and recovery (``report.deepest_dip``)."""
+    return [deepest_dip(data.trial_curves[t["trial_id"]], data.spec["steps"]) for t in data.trials
+            if t["config_id"] == config["config_id"] and t["status"] == "done"]
+
+
+def _dip_shown(values: list[float], digits: int) -> str:
+    s = stats.summarize(values)
+    return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
+
+
+def dips(cell: str, switches: list[str], digits: int = 1) -> Block:
+    """A cell whose finding is the shape of a learning curve, read by how far each trial's goal rate
+    falls and recovers at its worst (``report.deepest_dip``, goals per twentieth of the trial): each
+    switch off alone from the code (sweeps ``<cell>-<switch>``), by the test the sweeps use for their
+    own pairs (``core.stats.compare``), Holm over the cell's switches; each variant's goals beside it."""
+    def block(load: Load) -> str:
+        data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
+        steps = float(data[f"{cell}-all-off"].spec["steps"])
+
+        def sample(key: str, **where: Any) -> tuple[str, list[float]]:
+            """A configuration's goals as quoted, and its trials' depths."""
+            config = Measured(data[key]).one(**where)
+            return _shown({**config, "mean": config["mean"] + steps}, digits), _dips(data[key], config)
+
+        code_goals, code = sample(f"{cell}-{switches[0]}", **{switches[0]: True})
+        off_goals, every_off = sample(f"{cell}-all-off")
+        alone = {s: sample(f"{cell}-{s}", **{s: False}) for s in switches}
+        tests = {s: stats.compare(code, alone[s][1]) for s in switches}
+        holm = dict(zip(switches, stats.holm([tests[s].p_value for s in switches]), strict=True))
+        change = {s: float(np.mean(alone[s][1]) - np.mean(code)) for s in switches}
+        rows, moved = [], []
+        for s in sorted(switches, key=lambda s: -abs(change[s])):
+            adjusted = holm[s]
+            if adjusted is not None and adjusted < 0.05:
+                moved.append(f"`{s}` by {num(change[s], digits)}")
+            towards = (np.mean(every_off) - np.mean(code)) * change[s] > 0
+            rows.append([f"`{s}`", _dip_shown(alone[s][1], digits), num(change[s], digits),
+                         f"{tests[s].test}, {p(tests[s].p_value)}", p(adjusted), "yes" if towards else "no",
+                         alone[s][0]])
+        lead = (f"The deepest fall and recovery of the goals per {num(steps / 20)} steps, as the code (every switch "
+                f"on): {_dip_shown(code, digits)} (goals {code_goals}); every switch off: "
+                f"{_dip_shown(every_off, digits)} (goals {off_goals}). Each switch turned off alone: {len(moved)} of "
+                f"{len(switches)} change the depth significantly (Holm over the {len(switches)}, p < 0.05): "
+                f"{'; '.join(moved) or 'none'}.")
+        header = ["departure", "depth, off alone (mean ± se)", "change", "test, p", "Holm",
+                  "towards every switch off", "goals, off alone"]
         return "\n".join([lead, "", table(header, rows)])
     return block
 
