@@ -138,6 +138,9 @@ def test_a_departure_makes_a_dip_only_by_changing_the_trials_depths_significantl
     assert "1 of 2 change the depth significantly" in lead and "`flat` by −" in lead and "`noise` by" not in lead
     assert flat.startswith("| `flat` | 0.0 ± 0.0 |") and flat.endswith("| yes | 500.0 ± 1.0 |")  # goals: steps + return
     assert noise.startswith("| `noise` |") and "the goals per 1,000 steps" in lead
+    row = ablation.summary([ablation.Finding("a dip", "none", "d", ["flat", "noise"], [], dip=True)])(
+        lambda folder, keys: {k: sweeps[k] for k in keys}).splitlines()[-1]
+    assert "| depth 2" in row and " / 0.0 ± 0.0 | `flat` (depth 2" in row and "`noise`" not in row
 
 
 def _two_settings(key: str, first: float, second: float, se: float = 2.0) -> SweepData:

@@ -227,44 +227,83 @@ def _dip_shown(values: list[float], digits: int) -> str:
     return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
 
 
+class DipAlone(NamedTuple):
+    """A switch off alone at a cell read by its trials' dips: their depths, the configuration's goals
+    as quoted, the test of the depths against the code's and its Holm-adjusted p."""
+
+    depths: list[float]
+    goals: str
+    test: stats.Comparison
+    holm: float | None
+
+
+class Dips(NamedTuple):
+    """A cell read by how far each trial's goal rate falls and recovers at its worst: the code,
+    every switch off, and each switch off alone (their goals as quoted beside them)."""
+
+    code: list[float]
+    code_goals: str
+    every_off: list[float]
+    off_goals: str
+    alone: dict[str, DipAlone]
+
+    def change(self, s: str) -> float:
+        return float(np.mean(self.alone[s].depths) - np.mean(self.code))
+
+    def makers(self) -> list[str]:
+        """The switches whose removal alone changes the depth significantly towards every switch
+        off's, the largest change first."""
+        towards = np.mean(self.every_off) - np.mean(self.code)
+        return [s for s in sorted(self.alone, key=lambda s: -abs(self.change(s)))
+                if (holm := self.alone[s].holm) is not None and holm < 0.05 and towards * self.change(s) > 0]
+
+
+def read_dips(load: Load, cell: str, switches: list[str], digits: int = 1) -> Dips:
+    """Each switch off alone from the code (sweeps ``<cell>-<switch>``) by the test the sweeps use
+    for their own pairs (``core.stats.compare``) of the trials' depths, Holm over the switches."""
+    data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
+    steps = float(data[f"{cell}-all-off"].spec["steps"])
+
+    def sample(key: str, **where: Any) -> tuple[list[float], str]:
+        config = Measured(data[key]).one(**where)
+        return _dips(data[key], config), _shown({**config, "mean": config["mean"] + steps}, digits)
+
+    code, code_goals = sample(f"{cell}-{switches[0]}", **{switches[0]: True})
+    alone = {s: sample(f"{cell}-{s}", **{s: False}) for s in switches}
+    tests = [stats.compare(code, alone[s][0]) for s in switches]
+    holm = stats.holm([t.p_value for t in tests])
+    return Dips(code, code_goals, *sample(f"{cell}-all-off"),
+                {s: DipAlone(*alone[s], t, h) for s, t, h in zip(switches, tests, holm, strict=True)})
+
+
 def dips(cell: str, switches: list[str], digits: int = 1) -> Block:
     """A cell whose finding is the shape of a learning curve, read by how far each trial's goal rate
-    falls and recovers at its worst (``report.deepest_dip``, goals per twentieth of the trial): each
-    switch off alone from the code (sweeps ``<cell>-<switch>``), by the test the sweeps use for their
-    own pairs (``core.stats.compare``), Holm over the cell's switches; each variant's goals beside it."""
+    falls and recovers at its worst (``report.deepest_dip``, goals per twentieth of the trial)."""
     def block(load: Load) -> str:
-        data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
-        steps = float(data[f"{cell}-all-off"].spec["steps"])
-
-        def sample(key: str, **where: Any) -> tuple[str, list[float]]:
-            """A configuration's goals as quoted, and its trials' depths."""
-            config = Measured(data[key]).one(**where)
-            return _shown({**config, "mean": config["mean"] + steps}, digits), _dips(data[key], config)
-
-        code_goals, code = sample(f"{cell}-{switches[0]}", **{switches[0]: True})
-        off_goals, every_off = sample(f"{cell}-all-off")
-        alone = {s: sample(f"{cell}-{s}", **{s: False}) for s in switches}
-        tests = {s: stats.compare(code, alone[s][1]) for s in switches}
-        holm = dict(zip(switches, stats.holm([tests[s].p_value for s in switches]), strict=True))
-        change = {s: float(np.mean(alone[s][1]) - np.mean(code)) for s in switches}
-        rows, moved = [], []
-        for s in sorted(switches, key=lambda s: -abs(change[s])):
-            adjusted = holm[s]
-            if adjusted is not None and adjusted < 0.05:
-                moved.append(f"`{s}` by {num(change[s], digits)}")
-            towards = (np.mean(every_off) - np.mean(code)) * change[s] > 0
-            rows.append([f"`{s}`", _dip_shown(alone[s][1], digits), num(change[s], digits),
-                         f"{tests[s].test}, {p(tests[s].p_value)}", p(adjusted), "yes" if towards else "no",
-                         alone[s][0]])
+        c = read_dips(load, cell, switches, digits)
+        towards = np.mean(c.every_off) - np.mean(c.code)
+        rows = []
+        for s in sorted(switches, key=lambda s: -abs(c.change(s))):
+            a = c.alone[s]
+            rows.append([f"`{s}`", _dip_shown(a.depths, digits), num(c.change(s), digits),
+                         f"{a.test.test}, {p(a.test.p_value)}", p(a.holm), "yes" if towards * c.change(s) > 0 else "no",
+                         a.goals])
+        moved = [f"`{s}` by {num(c.change(s), digits)}" for s in c.makers()]
+        steps = load(FOLDER, [f"{cell}-all-off"])[f"{cell}-all-off"].spec["steps"]
         lead = (f"The deepest fall and recovery of the goals per {num(steps / 20)} steps, as the code (every switch "
-                f"on): {_dip_shown(code, digits)} (goals {code_goals}); every switch off: "
-                f"{_dip_shown(every_off, digits)} (goals {off_goals}). Each switch turned off alone: {len(moved)} of "
-                f"{len(switches)} change the depth significantly (Holm over the {len(switches)}, p < 0.05): "
-                f"{'; '.join(moved) or 'none'}.")
+                f"on): {_dip_shown(c.code, digits)} (goals {c.code_goals}); every switch off: "
+                f"{_dip_shown(c.every_off, digits)} (goals {c.off_goals}). Each switch turned off alone: {len(moved)} "
+                f"of {len(switches)} change the depth significantly (Holm over the {len(switches)}, p < 0.05) "
+                f"towards every switch off's: {'; '.join(moved) or 'none'}.")
         header = ["departure", "depth, off alone (mean ± se)", "change", "test, p", "Holm",
                   "towards every switch off", "goals, off alone"]
         return "\n".join([lead, "", table(header, rows)])
     return block
+
+
+def _dip_makers(cell: Dips, digits: int) -> str:
+    return "; ".join(f"`{s}` (depth {_dip_shown(cell.code, digits)} → {_dip_shown(cell.alone[s].depths, digits)}, "
+                     f"Holm p = {p(cell.alone[s].holm)})" for s in cell.makers()) or "none"
 
 
 class Finding(NamedTuple):
@@ -278,6 +317,7 @@ class Finding(NamedTuple):
     on: list[str]
     goals: bool = False  # means in goals (mountain car)
     setting: str = ""  # a cell of two settings: the parameter they differ in
+    dip: bool = False  # a cell read by its trials' dips (the finding is a learning curve's shape)
 
 
 def summary(findings: list[Finding], digits: int = 1) -> Block:
@@ -291,6 +331,10 @@ def summary(findings: list[Finding], digits: int = 1) -> Block:
                 cell = read_gaps(load, f.cell, f.setting, f.off)
                 ends = f"gap {_gap_shown(cell.code, digits)} / {_gap_shown(cell.every_off, digits)}"
                 off = _gap_makers(cell, digits)
+            elif f.dip:
+                dipping = read_dips(load, f.cell, f.off, digits)
+                ends = f"depth {_dip_shown(dipping.code, digits)} / {_dip_shown(dipping.every_off, digits)}"
+                off = _dip_makers(dipping, digits)
             else:
                 code, every_off, _, _ = _read(load, f.cell, f.off, True, f.goals)
                 ends = f"{_shown(code, digits)} / {_shown(every_off, digits)}"
