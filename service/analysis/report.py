@@ -13,7 +13,7 @@ the final 10 % of steps and (mountain car) the step by which the first goal was 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, NamedTuple, Protocol
 
 import matplotlib
 
@@ -193,7 +193,14 @@ def first_goal(mean: Sequence[float], steps: int) -> int | None:
     return int(points[np.argmax(reached)]) if reached.any() else None
 
 
-def deepest_dip(curve: Sequence[float] | np.ndarray, steps: int, stretches: int = 20) -> float:
+class Dip(NamedTuple):
+    """A trial's worst fall and recovery of its reward rate (``deepest_dip``)."""
+
+    depth: float  # the lesser of the best stretch before and the best after, less the stretch's own
+    start: int  # the first step of that stretch (0 when there is no dip)
+
+
+def deepest_dip(curve: Sequence[float] | np.ndarray, steps: int, stretches: int = 20) -> Dip:
     """How far a trial's reward rate falls and recovers at its worst: the return of each of
     ``stretches`` equal stretches of the trial (from its curve, the mean return per step so far, at
     the last point in each), and of every stretch the lesser of the best before it and the best
@@ -208,7 +215,11 @@ def deepest_dip(curve: Sequence[float] | np.ndarray, steps: int, stretches: int 
     gained = np.diff(np.concatenate([[0.0], totals]))
     before = np.maximum.accumulate(gained)[:-2]
     after = np.maximum.accumulate(gained[::-1])[::-1][2:]
-    return float(max(0.0, (np.minimum(before, after) - gained[1:-1]).max()))
+    depths = np.minimum(before, after) - gained[1:-1]
+    k = int(np.argmax(depths))
+    if depths[k] <= 0:
+        return Dip(0.0, 0)
+    return Dip(float(depths[k]), (k + 1) * steps // stretches)
 
 
 def extra_measures(data: SweepData) -> str:

@@ -106,6 +106,9 @@ def test_the_code_rows_verdicts_are_read_from_the_counts_not_typed():
             thesis_code._mc_multilevel(d["mc-low-step-clipped"], d["mc-low-step-truncated"], d["mc-single"])]
     assert all(verdict.startswith("differs from the counts (the thesis' ") for _, _, verdict in rows)
     assert "0 of 16 settings at no goal" in rows[2][1]  # correct truncated CATV reaches the goal everywhere
+    # its seeds fall and recover too, but not all of them, nor all near 400,000 steps: the mean curve has no dip
+    _, reading, verdict = thesis_code._mc_curves(d["mc-low-step-clipped"], d["mc-single"])
+    assert verdict.startswith("disagrees on the dip") and "in the 28 seeds that fall" in reading
 
 
 def _dipping(key: str, switch: str, depths: list[float]) -> SweepData:

@@ -47,11 +47,11 @@ def test_the_deepest_dip_is_the_fall_and_recovery_of_the_goals_per_stretch_by_ha
     stretch = 100  # 20 stretches of 100 steps, a curve point every 25 steps
     # a rise, a fall to 2, a recovery to 30: the stretch at 2 has the best 40 before it and 30 after
     rising = [0, 5, 10, 20, 40, 12, 2, 9, 30, 30] + [25] * 10
-    assert deepest_dip(curve_of(rewards_of(rising, stretch), 80), 20 * stretch) == pytest.approx(30 - 2)
+    assert deepest_dip(curve_of(rewards_of(rising, stretch), 80), 20 * stretch) == pytest.approx((30 - 2, 600))
     # an agent that learns and then unlearns for good has no dip (nothing after recovers), nor one that only learns
     unlearning = [0, 10, 30, 40] + [40 - 2 * i for i in range(16)]
-    assert deepest_dip(curve_of(rewards_of(unlearning, stretch), 80), 20 * stretch) == 0.0
-    assert deepest_dip(curve_of(rewards_of(list(range(20)), stretch), 80), 20 * stretch) == 0.0
+    assert deepest_dip(curve_of(rewards_of(unlearning, stretch), 80), 20 * stretch).depth == 0.0
+    assert deepest_dip(curve_of(rewards_of(list(range(20)), stretch), 80), 20 * stretch) == (0.0, 0)
     with pytest.raises(ValueError, match="no 20 stretches"):
         deepest_dip(curve_of(rewards_of(rising, stretch), 10), 20 * stretch)
 

@@ -218,7 +218,7 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
 
 def _dips(data: SweepData, config: dict[str, Any]) -> list[float]:
     """The depth of each of a configuration's trials' worst fall and recovery (``report.deepest_dip``)."""
-    return [deepest_dip(data.trial_curves[t["trial_id"]], data.spec["steps"]) for t in data.trials
+    return [deepest_dip(data.trial_curves[t["trial_id"]], data.spec["steps"]).depth for t in data.trials
             if t["config_id"] == config["config_id"] and t["status"] == "done"]
 
 

@@ -9,6 +9,9 @@ rows translate back."""
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
+from core import stats
 from core.thesis_code import THESIS_LABELS
 from service.analysis.findings import cartpole, mountaincar
 from service.analysis.findings.intervals import FIG_4_9, FIG_4_17, figure
@@ -27,7 +30,7 @@ from service.analysis.findings.measures import (
     value,
 )
 from service.analysis.findings.source import Block, Compared, Load, compared, count, read_as
-from service.analysis.report import SweepData
+from service.analysis.report import Dip, SweepData, deepest_dip, first_goal
 
 FOLDER = "thesis-code"
 LABELS = THESIS_LABELS["thesis_double_ac"]
@@ -234,6 +237,40 @@ def _mc_multilevel(clip: Measured, trunc: Measured, single: Measured) -> list[st
                      "α_w 1e-4, α_θ 0.1 — identical samples aside, and every best against best significant")]
 
 
+def _trial_dips(m: Measured, config: dict[str, Any]) -> list[Dip]:
+    return [deepest_dip(m.data.trial_curves[t["trial_id"]], m.data.spec["steps"]) for t in m.data.trials
+            if t["config_id"] == config["config_id"] and t["status"] == "done"]
+
+
+def _mean_curve(m: Measured, config: dict[str, Any]) -> list[float]:
+    return next(c["mean"] for c in m.data.curves if c["config_id"] == config["config_id"])
+
+
+def _mc_curves(clip: Measured, single: Measured) -> list[str]:
+    """Fig. 4.18 (the best configurations' learning curves): when each first reaches the goal, and
+    how far each seed's goal rate falls and recovers at its worst (``report.deepest_dip``)."""
+    steps = clip.data.spec["steps"]
+    best = {"clipped CATV": (clip, clip.best()), "single-level": (single, single.best())}
+    dips = {name: _trial_dips(m, c) for name, (m, c) in best.items()}
+    first = {name: first_goal(_mean_curve(m, c), steps) for name, (m, c) in best.items()}
+    depths = {name: [d.depth for d in ds] for name, ds in dips.items()}
+    test = stats.compare(depths["clipped CATV"], depths["single-level"])
+    starts = [d.start for d in dips["clipped CATV"] if d.depth > 0]
+
+    def shown(name: str) -> str:
+        m, c = best[name]
+        at = "never" if first[name] is None else f"by step {first[name]:,}"
+        return (f"{name}'s best ({m.setting(c)}) reaches half a goal on average {at}; its seeds' deepest fall and "
+                f"recovery of the goals per {steps // 20:,} steps: {span(depths[name])}")
+    dip = test.significant and np.mean(depths["clipped CATV"]) > np.mean(depths["single-level"]) and \
+        len(starts) == len(depths["clipped CATV"]) and all(300_000 <= s < 500_000 for s in starts)
+    return [mountaincar.CURVES,
+            f"{shown('clipped CATV')}, starting at {span(starts or [0])} steps in the {len(starts)} seeds that fall; "
+            f"{shown('single-level')} (the depths' {test.test} test, p = {p(test.p_value)})",
+            "agrees on the dip: every seed of CATV's falls and recovers between 300,000 and 500,000 steps, deeper "
+            "than single-level's" if dip else "disagrees on the dip: not in every seed near 400,000 steps"]
+
+
 def _finished(data: SweepData) -> bool:
     """Whether every configuration of a sweep has all its seeds (a sweep of the long run may not yet)."""
     return all(c["n"] == data.spec["seeds"] for c in data.configs)
@@ -243,7 +280,8 @@ def _finished(data: SweepData) -> bool:
 MOUNTAINCAR_ROWS: list[tuple[list[str], Callable[..., list[str]]]] = [
     (["mc-trace"], _mc_trace), (["mc-epsilon"], _mc_epsilon), (["mc-avg-reward"], _mc_avg_reward),
     (["mc-low-step-clipped"], _mc_clipped), (["mc-low-step-truncated"], _mc_truncated),
-    (["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], _mc_multilevel)]
+    (["mc-low-step-clipped", "mc-low-step-truncated", "mc-single"], _mc_multilevel),
+    (["mc-low-step-clipped", "mc-single"], _mc_curves)]
 MOUNTAINCAR_SWEEPS = ["mc-trace", "mc-epsilon", "mc-avg-reward", "mc-low-step-clipped", "mc-low-step-truncated",
                       "mc-single"]
 
