@@ -104,7 +104,7 @@ def test_the_code_rows_verdicts_are_read_from_the_counts_not_typed():
     rows = [thesis_code._mc_trace(d["mc-trace"]), thesis_code._mc_clipped(d["mc-low-step-clipped"]),
             thesis_code._mc_truncated(d["mc-low-step-truncated"]),
             thesis_code._mc_multilevel(d["mc-low-step-clipped"], d["mc-low-step-truncated"], d["mc-single"])]
-    assert all(verdict.startswith("differs from the counts (the thesis' ") for _, _, verdict in rows)
+    assert all("differs on " in verdict and not verdict.startswith("agrees, on every") for _, _, verdict in rows)
     assert "0 of 16 settings at no goal" in rows[2][1]  # correct truncated CATV reaches the goal everywhere
     # its seeds fall and recover too, but not all of them, nor all near 400,000 steps: the mean curve has no dip
     _, reading, verdict = thesis_code._mc_curves(d["mc-low-step-clipped"], d["mc-single"])

@@ -174,13 +174,19 @@ def _mc_clipped(m: Measured) -> list[str]:
             f"{len(among)} between those, {len(joined)} between one of them and "
             f"{', '.join(f'{m.setting(by_id[i])} ({m.shown(by_id[i], 1)})' for i in partners)}, {len(rest)} among "
             f"the others, which they join into {groups}",
-            _against((len(zero), len(among), len(joined), len(partners), len(rest)) == (8, 28, 8, 1, 10),
-                     "the thesis' 8 at zero and 28 + 8 + 10 pairs not significant, the 8 with one other setting")]
+            _against([("settings at zero", len(zero), 8), ("pairs not significant between them", len(among), 28),
+                      ("pairs between them and others", len(joined), 8), ("those others", len(partners), 1),
+                      ("pairs among the rest", len(rest), 10)])]
 
 
-def _against(agrees: bool, counts: str) -> str:
-    """A verdict on counts the thesis' text states (``counts`` says them)."""
-    return f"agrees, to every count ({counts})" if agrees else f"differs from the counts ({counts})"
+def _against(counts: list[tuple[str, Any, Any]]) -> str:
+    """A verdict on what the thesis' text states: (what, the code's, the thesis') for each."""
+    agree = [what for what, code, thesis in counts if code == thesis]
+    differ = [f"{what} ({value(code)} here, {value(thesis)} in the thesis)" for what, code, thesis in counts
+              if code != thesis]
+    if not differ:
+        return f"agrees, on every count stated ({', '.join(agree)})"
+    return (f"agrees on {', '.join(agree)}; " if agree else "") + f"differs on {'; '.join(differ)}"
 
 
 def _mc_trace(m: Measured) -> list[str]:
@@ -193,8 +199,9 @@ def _mc_trace(m: Measured) -> list[str]:
             f"{len(ns)} of {len(m.pairs())} not significant, {len(among)} of them between two of the {len(zero)} "
             f"configurations at no goal, {m.sharing(rest, 'lambda_w')} of the other {len(rest)} with the same λ_w; "
             f"by λ_w, whatever λ_θ: 0 reaches {by[0]} goals, 0.75 {by[0.75]}, 0.9375 {by[0.9375]}",
-            _against((len(zero), len(ns), len(among), len(rest), m.sharing(rest, "lambda_w")) == (2, 5, 1, 4, 4),
-                     "the thesis' 5 of 36, one between its two zero returns, the other 4 with the same λ_w")]
+            _against([("configurations at zero", len(zero), 2), ("pairs not significant", len(ns), 5),
+                      ("of them between two at zero", len(among), 1),
+                      ("the others", len(rest), 4), ("of those with the same λ_w", m.sharing(rest, "lambda_w"), 4)])]
 
 
 def _mc_truncated(m: Measured) -> list[str]:
@@ -202,8 +209,9 @@ def _mc_truncated(m: Measured) -> list[str]:
     by = "; ".join(f"α_w {value(w)}: {span(m.means(alpha_w=w), 1)}" for w in (0.0001, 0.001, 0.01, 0.1))
     return [mountaincar.TRUNCATED,
             f"{len(zero)} of {len(m.configs())} settings at no goal in any seed; goals by α_w, whatever α_θ: {by}",
-            _against(zero == [c for c in m.configs() if c["params"]["alpha_w"] != 0.1],
-                     "the thesis' zero return at every setting but those of α_w 0.1")]
+            _against([("settings at zero", len(zero), 12),
+                      ("every one at zero but those of α_w 0.1",
+                       zero == [c for c in m.configs() if c["params"]["alpha_w"] != 0.1], True)])]
 
 
 # fig. 4.17 in the thesis' text: the settings where two of the agents do not differ significantly, the
@@ -231,10 +239,11 @@ def _mc_multilevel(clip: Measured, trunc: Measured, single: Measured) -> list[st
     return [mountaincar.MULTILEVEL,
             ". ".join(parts) + f". The best: single-level {single.shown(single.best())} goals, clipped "
             f"{clip.shown(clip.best())}, truncated {trunc.shown(trunc.best())}",
-            _against(alike == FIG_4_17_SAME and all(best_differ),
-                     "the thesis' settings not significant — clipped and single-level at α_w 0.01 and 0.1 "
-                     "with α_θ 0.1, truncated and single-level at α_w 0.1, α_θ 0.1, clipped and truncated at "
-                     "α_w 1e-4, α_θ 0.1 — identical samples aside, and every best against best significant")]
+            _against([*((f"the settings where {pair.replace('mc-low-step-', '').replace('/', ' and ')} "
+                         + ("" if "/" in pair else "and single-level ") + "do not differ",
+                         "; ".join(sorted(alike[pair])) or "none", "; ".join(sorted(settings)))
+                        for pair, settings in FIG_4_17_SAME.items()),
+                      ("every best against best significant", all(best_differ), True)])]
 
 
 def _trial_dips(m: Measured, config: dict[str, Any]) -> list[Dip]:
