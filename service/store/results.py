@@ -202,12 +202,11 @@ def curves(*, session: Session, sweep_id: int, configs: tuple[int, ...] | None =
     chosen = session.execute(query).all()
     if configs is not None:
         check_known(configs, {cid for cid, _ in chosen}, sweep_id)
-    trials = (select(Trial.config_id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
-              .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done))
+    trials = _done_curves(sweep_id)
     if configs is not None:
         trials = trials.where(Trial.config_id.in_(configs))
     by_config: dict[int, list[np.ndarray]] = {cid: [] for cid, _ in chosen}
-    for cid, blob in session.execute(trials).all():
+    for _, cid, blob in session.execute(trials).all():
         by_config[cid].append(np.frombuffer(blob, dtype="<f8"))
     out = []
     for cid, params in chosen:
@@ -220,9 +219,13 @@ def curves(*, session: Session, sweep_id: int, configs: tuple[int, ...] | None =
 def trial_curves(*, session: Session, sweep_id: int) -> dict[int, np.ndarray]:
     """Each done trial's learning curve, by trial id (a curve's shape is read from its trials,
     not from the means)."""
-    rows = session.execute(select(Trial.id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
-                           .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done)).all()
-    return {tid: np.frombuffer(blob, dtype="<f8") for tid, blob in rows}
+    return {tid: np.frombuffer(blob, dtype="<f8") for tid, _, blob in session.execute(_done_curves(sweep_id)).all()}
+
+
+def _done_curves(sweep_id: int) -> Any:
+    """(trial id, configuration id, curve) of the sweep's done trials."""
+    return (select(Trial.id, Trial.config_id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
+            .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done))
 
 
 def chosen_samples(samples: list[ConfigSamples], configs: tuple[int, ...], sweep_id: int) -> list[ConfigSamples]:

@@ -19,7 +19,6 @@ import numpy as np
 from core import stats
 from service.analysis.findings.measures import GREEK, Measured, num, p, table, value
 from service.analysis.findings.source import Block, Load
-from service.analysis.report import SweepData, deepest_dip
 
 FOLDER = "thesis-code-ablation"
 
@@ -216,63 +215,66 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
     return block
 
 
-def _dips(data: SweepData, config: dict[str, Any]) -> list[float]:
-    """The depth of each of a configuration's trials' worst fall and recovery (``report.deepest_dip``)."""
-    return [deepest_dip(data.trial_curves[t["trial_id"]], data.spec["steps"]).depth for t in data.trials
-            if t["config_id"] == config["config_id"] and t["status"] == "done"]
-
-
 def _dip_shown(values: list[float], digits: int) -> str:
     s = stats.summarize(values)
     return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
 
 
 class DipAlone(NamedTuple):
-    """A switch off alone at a cell read by its trials' dips: their depths, the configuration's goals
-    as quoted, the test of the depths against the code's and its Holm-adjusted p."""
+    """A switch off alone at a cell read by its trials' dips: their depths, the configuration (its
+    mean in goals), the test of the depths against the code's and its Holm-adjusted p."""
 
     depths: list[float]
-    goals: str
+    config: dict[str, Any]
     test: stats.Comparison
     holm: float | None
 
 
 class Dips(NamedTuple):
     """A cell read by how far each trial's goal rate falls and recovers at its worst: the code,
-    every switch off, and each switch off alone (their goals as quoted beside them)."""
+    every switch off (each with its configuration, the mean in goals), and each switch off alone."""
 
+    stretch: int  # steps in each of a trial's twenty stretches
     code: list[float]
-    code_goals: str
+    code_config: dict[str, Any]
     every_off: list[float]
-    off_goals: str
+    off_config: dict[str, Any]
     alone: dict[str, DipAlone]
 
     def change(self, s: str) -> float:
+        """How far switch ``s`` off alone moves the mean depth from the code's."""
         return float(np.mean(self.alone[s].depths) - np.mean(self.code))
+
+    def towards(self, s: str) -> bool:
+        return bool((np.mean(self.every_off) - np.mean(self.code)) * self.change(s) > 0)
+
+    def by_change(self) -> list[str]:
+        """The switches, the largest change of the depth first."""
+        return sorted(self.alone, key=lambda s: -abs(self.change(s)))
 
     def makers(self) -> list[str]:
         """The switches whose removal alone changes the depth significantly towards every switch
         off's, the largest change first."""
-        towards = np.mean(self.every_off) - np.mean(self.code)
-        return [s for s in sorted(self.alone, key=lambda s: -abs(self.change(s)))
-                if (holm := self.alone[s].holm) is not None and holm < 0.05 and towards * self.change(s) > 0]
+        return [s for s in self.by_change()
+                if (holm := self.alone[s].holm) is not None and holm < 0.05 and self.towards(s)]
 
 
-def read_dips(load: Load, cell: str, switches: list[str], digits: int = 1) -> Dips:
+def read_dips(load: Load, cell: str, switches: list[str]) -> Dips:
     """Each switch off alone from the code (sweeps ``<cell>-<switch>``) by the test the sweeps use
     for their own pairs (``core.stats.compare``) of the trials' depths, Holm over the switches."""
     data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
-    steps = float(data[f"{cell}-all-off"].spec["steps"])
+    steps = data[f"{cell}-all-off"].spec["steps"]
 
-    def sample(key: str, **where: Any) -> tuple[list[float], str]:
-        config = Measured(data[key]).one(**where)
-        return _dips(data[key], config), _shown({**config, "mean": config["mean"] + steps}, digits)
+    def sample(key: str, **where: Any) -> tuple[list[float], dict[str, Any]]:
+        m = Measured.goals(data[key])
+        config = m.one(**where)
+        return [d.depth for d in m.dips(config)], {**config, "mean": config["mean"] + m.offset}
 
-    code, code_goals = sample(f"{cell}-{switches[0]}", **{switches[0]: True})
+    code = sample(f"{cell}-{switches[0]}", **{switches[0]: True})
     alone = {s: sample(f"{cell}-{s}", **{s: False}) for s in switches}
-    tests = [stats.compare(code, alone[s][0]) for s in switches]
+    tests = [stats.compare(code[0], alone[s][0]) for s in switches]
     holm = stats.holm([t.p_value for t in tests])
-    return Dips(code, code_goals, *sample(f"{cell}-all-off"),
+    return Dips(steps // 20, *code, *sample(f"{cell}-all-off"),
                 {s: DipAlone(*alone[s], t, h) for s, t, h in zip(switches, tests, holm, strict=True)})
 
 
@@ -280,21 +282,19 @@ def dips(cell: str, switches: list[str], digits: int = 1) -> Block:
     """A cell whose finding is the shape of a learning curve, read by how far each trial's goal rate
     falls and recovers at its worst (``report.deepest_dip``, goals per twentieth of the trial)."""
     def block(load: Load) -> str:
-        c = read_dips(load, cell, switches, digits)
-        towards = np.mean(c.every_off) - np.mean(c.code)
+        c = read_dips(load, cell, switches)
         rows = []
-        for s in sorted(switches, key=lambda s: -abs(c.change(s))):
+        for s in c.by_change():
             a = c.alone[s]
             rows.append([f"`{s}`", _dip_shown(a.depths, digits), num(c.change(s), digits),
-                         f"{a.test.test}, {p(a.test.p_value)}", p(a.holm), "yes" if towards * c.change(s) > 0 else "no",
-                         a.goals])
+                         f"{a.test.test}, {p(a.test.p_value)}", p(a.holm), "yes" if c.towards(s) else "no",
+                         _shown(a.config, digits)])
         moved = [f"`{s}` by {num(c.change(s), digits)}" for s in c.makers()]
-        steps = load(FOLDER, [f"{cell}-all-off"])[f"{cell}-all-off"].spec["steps"]
-        lead = (f"The deepest fall and recovery of the goals per {num(steps / 20)} steps, as the code (every switch "
-                f"on): {_dip_shown(c.code, digits)} (goals {c.code_goals}); every switch off: "
-                f"{_dip_shown(c.every_off, digits)} (goals {c.off_goals}). Each switch turned off alone: {len(moved)} "
-                f"of {len(switches)} change the depth significantly (Holm over the {len(switches)}, p < 0.05) "
-                f"towards every switch off's: {'; '.join(moved) or 'none'}.")
+        lead = (f"The deepest fall and recovery of the goals per {num(c.stretch)} steps, as the code (every switch "
+                f"on): {_dip_shown(c.code, digits)} (goals {_shown(c.code_config, digits)}); every switch off: "
+                f"{_dip_shown(c.every_off, digits)} (goals {_shown(c.off_config, digits)}). Each switch turned off "
+                f"alone: {len(moved)} of {len(switches)} change the depth significantly (Holm over the "
+                f"{len(switches)}, p < 0.05) towards every switch off's: {'; '.join(moved) or 'none'}.")
         header = ["departure", "depth, off alone (mean ± se)", "change", "test, p", "Holm",
                   "towards every switch off", "goals, off alone"]
         return "\n".join([lead, "", table(header, rows)])
@@ -332,7 +332,7 @@ def summary(findings: list[Finding], digits: int = 1) -> Block:
                 ends = f"gap {_gap_shown(cell.code, digits)} / {_gap_shown(cell.every_off, digits)}"
                 off = _gap_makers(cell, digits)
             elif f.dip:
-                dipping = read_dips(load, f.cell, f.off, digits)
+                dipping = read_dips(load, f.cell, f.off)
                 ends = f"depth {_dip_shown(dipping.code, digits)} / {_dip_shown(dipping.every_off, digits)}"
                 off = _dip_makers(dipping, digits)
             else:

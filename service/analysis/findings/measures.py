@@ -9,7 +9,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from service.analysis.report import SweepData
+from service.analysis.report import Dip, SweepData, deepest_dip
 
 GREEK = {"alpha_w": "α_w", "alpha_theta": "α_θ", "alpha_w_hat": "α̂_w", "alpha_theta_hat": "α̂_θ",
          "lambda_w": "λ_w", "lambda_theta": "λ_θ", "epsilon": "ε", "alpha_r": "α_r"}
@@ -86,6 +86,15 @@ class Measured:
             pa, pb = params[r["a"]], params[r["b"]]
             return (_matches(pa, where_a) and _matches(pb, b)) or (_matches(pb, where_a) and _matches(pa, b))
         return [r for r in rows if between(r)]
+
+    def curve(self, config: dict[str, Any]) -> list[float]:
+        """A configuration's mean learning curve."""
+        return next(c["mean"] for c in self.data.curves if c["config_id"] == config["config_id"])
+
+    def dips(self, config: dict[str, Any]) -> list[Dip]:
+        """Each of a configuration's done trials' worst fall and recovery (``report.deepest_dip``)."""
+        return [deepest_dip(self.data.trial_curves[t["trial_id"]], self.data.spec["steps"]) for t in self.data.trials
+                if t["config_id"] == config["config_id"] and t["status"] == "done"]
 
     def at_zero(self) -> list[dict[str, Any]]:
         """The configurations whose mean is zero: in goals (mountain car), no goal in any seed."""

@@ -144,20 +144,16 @@ def _word(verdict: str) -> str:
     return {"A": "clipped better", "B": "truncated better", "same": "no difference"}[verdict]
 
 
-def _curve(m: Measured, config: dict[str, Any]) -> list[float]:
-    return next(c["mean"] for c in m.data.curves if c["config_id"] == config["config_id"])
-
-
 def _curves(clip: Measured, single: Measured) -> list[str]:
     steps = clip.data.spec["steps"]
     learning = clip.configs(alpha_w=(0.0001, 0.001))
-    firsts = [f for c in learning if (f := first_goal(_curve(clip, c), steps)) is not None]
+    firsts = [f for c in learning if (f := first_goal(clip.curve(c), steps)) is not None]
     cb, sb = clip.best(), single.best()
     return [CURVES,
             f"CATV's first goal is not later (half a goal on average by step {span(firsts)} for the clipped "
-            f"configurations with α_w ≤ 0.001, by {first_goal(_curve(single, sb), steps):,} for single-level's "
+            f"configurations with α_w ≤ 0.001, by {first_goal(single.curve(sb), steps):,} for single-level's "
             f"best), but it improves far more slowly (reward rate over the last 10 % of steps "
-            f"{num(final_rate(_curve(clip, cb), steps), 4)} vs {num(final_rate(_curve(single, sb), steps), 4)} for "
+            f"{num(final_rate(clip.curve(cb), steps), 4)} vs {num(final_rate(single.curve(sb), steps), 4)} for "
             "the best configurations); no dip in the mean curve of the best CATV configuration, with random starts "
             "or with the thesis' fixed start (below)",
             "disagrees on \"later\" (it is slower, not later); the dip does not appear", ""]
@@ -259,7 +255,7 @@ def why_catv(load: Load) -> str:
     eps, trace, clip = (Measured.goals(d[k]) for k in ("mc-epsilon", "mc-trace", "mc-low-step-clipped"))
     base = eps.one(epsilon=0.1)
     steps = eps.data.spec["steps"]
-    first = first_goal(_curve(eps, base), steps)
+    first = first_goal(eps.curve(base), steps)
     reached = "never reaches the goal" if first is None else f"reaches half a goal on average by step {first:,}"
     return (
         "The thesis' other CATV sweeps all run at λ_w = 0.9375, α_w = 0.01, ε = 0.1, and\n"
@@ -268,7 +264,7 @@ def why_catv(load: Load) -> str:
         f"{eps.shown(eps.one(epsilon=0.01))} (mc-epsilon),\n"
         f"α_w = 0.001 gives {clip.shown(clip.one(alpha_w=0.001, alpha_theta=0.01))} (mc-low-step-clipped). "
         f"At the thesis' settings CATV\n{reached} and then almost never again (reward rate "
-        f"{num(final_rate(_curve(eps, base), steps), 4)} over the last 10 % of steps): it unlearns.")
+        f"{num(final_rate(eps.curve(base), steps), 4)} over the last 10 % of steps): it unlearns.")
 
 
 BLOCKS: dict[str, Block] = {"mountaincar-table": findings_table, "mountaincar-why-catv": why_catv,

@@ -30,7 +30,7 @@ from service.analysis.findings.measures import (
     value,
 )
 from service.analysis.findings.source import Block, Compared, Load, compared, count, read_as
-from service.analysis.report import Dip, SweepData, deepest_dip, first_goal
+from service.analysis.report import SweepData, first_goal
 
 FOLDER = "thesis-code"
 LABELS = THESIS_LABELS["thesis_double_ac"]
@@ -246,22 +246,13 @@ def _mc_multilevel(clip: Measured, trunc: Measured, single: Measured) -> list[st
                       ("every best against best significant", all(best_differ), True)])]
 
 
-def _trial_dips(m: Measured, config: dict[str, Any]) -> list[Dip]:
-    return [deepest_dip(m.data.trial_curves[t["trial_id"]], m.data.spec["steps"]) for t in m.data.trials
-            if t["config_id"] == config["config_id"] and t["status"] == "done"]
-
-
-def _mean_curve(m: Measured, config: dict[str, Any]) -> list[float]:
-    return next(c["mean"] for c in m.data.curves if c["config_id"] == config["config_id"])
-
-
 def _mc_curves(clip: Measured, single: Measured) -> list[str]:
     """Fig. 4.18 (the best configurations' learning curves): when each first reaches the goal, and
     how far each seed's goal rate falls and recovers at its worst (``report.deepest_dip``)."""
     steps = clip.data.spec["steps"]
     best = {"clipped CATV": (clip, clip.best()), "single-level": (single, single.best())}
-    dips = {name: _trial_dips(m, c) for name, (m, c) in best.items()}
-    first = {name: first_goal(_mean_curve(m, c), steps) for name, (m, c) in best.items()}
+    dips = {name: m.dips(c) for name, (m, c) in best.items()}
+    first = {name: first_goal(m.curve(c), steps) for name, (m, c) in best.items()}
     depths = {name: [d.depth for d in ds] for name, ds in dips.items()}
     test = stats.compare(depths["clipped CATV"], depths["single-level"])
     starts = [d.start for d in dips["clipped CATV"] if d.depth > 0]
