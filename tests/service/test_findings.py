@@ -139,11 +139,32 @@ def test_a_departure_makes_a_dip_only_by_changing_the_trials_depths_significantl
     text = ablation.dips("d", ["flat", "noise"])(lambda folder, keys: {k: sweeps[k] for k in keys})
     lead, _, _, _, flat, noise = text.splitlines()
     assert "1 of 2 change the depth significantly" in lead and "`flat` by −" in lead and "`noise` by" not in lead
-    assert flat.startswith("| `flat` | 0.0 ± 0.0 |") and flat.endswith("| yes | 500.0 ± 1.0 |")  # goals: steps + return
+    assert flat.startswith("| `flat` | 0.0 ± 0.0 |")
+    assert flat.endswith("| yes | none of 30 trials falls | 500.0 ± 1.0 |")  # goals: steps + return
     assert noise.startswith("| `noise` |") and "the goals per 1,000 steps" in lead
+    assert "(30 of 30 trials fall, starting at step 4,000; goals 500.0 ± 1.0)" in lead  # as the code
     row = ablation.summary([ablation.Finding("a dip", "none", "d", ["flat", "noise"], [], dip=True)])(
         lambda folder, keys: {k: sweeps[k] for k in keys}).splitlines()[-1]
     assert "| depth 2" in row and " / 0.0 ± 0.0 | `flat` (depth 2" in row and "`noise`" not in row
+
+
+def test_a_departure_turned_on_beside_others_makes_a_dip_only_by_deepening_it_significantly():
+    sweeps = {"d-flat": _dipping("d-flat", "flat", [30, 0]), "d-all-off": _dipping("d-all-off", "", [0]),
+              "dwith-deep": _dipping("dwith-deep", "deep", [30, 0]),
+              "dwith-shallow": _dipping("dwith-shallow", "shallow", [0, 30]),
+              "dwith-noise": _dipping("dwith-noise", "noise", [30, 30])}
+
+    def load(folder, keys):
+        return {k: sweeps[k] for k in keys}
+    text = ablation.dip_with("d", "deep", ("a", "b"))(load)
+    assert text.startswith("Every switch off but `a` and `b`: with `deep` off, the deepest fall and recovery "
+                           "0.0 ± 0.0 (none of 30 trials falls; goals 500.0 ± 1.0); with it on, 2")
+    assert "(30 of 30 trials fall, starting at step 4,000; goals 500.0 ± 1.0)" in text  # the fifth of twenty stretches
+    assert [ablation.read_dip_with(load, "d", s).makes() for s in ("deep", "shallow", "noise")] == [True, False, False]
+    row = ablation.summary([ablation.Finding("a dip", "none", "d", ["flat"], ["deep", "shallow", "noise"], dip=True,
+                                             together=("a", "b"))])(load).splitlines()[-1]
+    assert "| `deep` with `a` and `b` (depth 0.0 ± 0.0 → 2" in row and row.endswith(") |")
+    assert "`shallow`" not in row and "`noise`" not in row
 
 
 def _two_settings(key: str, first: float, second: float, se: float = 2.0) -> SweepData:

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from service.analysis.findings import ablation
 from service.store.specs import SweepSpec, expand
 
 SPECS = Path(__file__).resolve().parents[2] / "specs" / "thesis"
@@ -110,6 +111,8 @@ ABLATION = sorted((SPECS.parent / "thesis-code-ablation").glob("*.json"))
 # cells of two settings: <cell>-code, <cell>-all-off and <cell>-<switch> (that switch off alone) each run the base
 # cell's configuration beside one at another setting, where the finding shows
 SETTING_CELLS = {"cp-lamw": "cp-dac", "cp-typestep": "cp-dac", "cp-avgr": "cp-dac", "cp-lowstep": "cp-dac"}
+# <cell>with-<switch>: every switch off but these (with <cell>'s other parameters), that switch off and on
+WITH_CELLS = {"mc-dipwith": ("mc-dip", set(ablation.MOUNTAINCAR_CLIMBING))}
 
 
 def base_config(cell: str, which: str) -> dict:
@@ -123,7 +126,8 @@ def base_config(cell: str, which: str) -> dict:
 @pytest.mark.parametrize("path", ABLATION, ids=lambda p: p.stem)
 def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     """specs/thesis-code-ablation/<cell>-<switch>: the cell's parameters, that switch as the code
-    and off, or (cells ``*on``) every other switch off and that one off and on; <cell>-all-off
+    and off, or (cells ``*on``) every other switch off and that one off and on (cells ``*with``: every
+    other off but a few); <cell>-all-off
     every switch off; its cell the same in every spec. A cell of two settings (SETTING_CELLS):
     that switch off at both, its first the base cell's configuration."""
     from core.thesis_code import SWITCHES
@@ -134,7 +138,8 @@ def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     cell, switch = "-".join(path.stem.split("-")[:2]), path.stem.split("-", 2)[2]
     # the departures: the agent's switches, and mountain car's fixed start
     toggles = set(SWITCHES[spec.algorithm]) | ({"fixed_start"} if spec.env == "mountaincar" else set())
-    siblings = [json.loads(p.read_text()) for p in ABLATION if p.stem.startswith(f"{cell}-")]
+    base, together = WITH_CELLS.get(cell, (cell, set()))
+    siblings = [json.loads(p.read_text()) for p in ABLATION if p.stem.startswith((f"{cell}-", f"{base}-"))]
     steps = {name: value for name, value in spec.params.items() if name not in toggles}
     assert all({k: v for k, v in s["params"].items() if k not in toggles} == steps for s in siblings)
     (setting, values), = spec.grid.items()
@@ -148,6 +153,7 @@ def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
         assert all(not c.params[name] for c in configs for name in toggles)
     else:  # off alone from the code (True, False), or on alone from every switch off (False, True)
         code_first = spec.grid == {switch: [True, False]}
-        assert code_first or spec.grid == {switch: [False, True]}
+        assert (code_first and not together) or spec.grid == {switch: [False, True]}
         assert [c.params[switch] for c in configs] == spec.grid[switch]
-        assert all(c.params[name] == code_first for c in configs for name in toggles if name != switch)
+        assert all(c.params[name] == (code_first or name in together)
+                   for c in configs for name in toggles if name != switch)

@@ -1,10 +1,10 @@
 """What made the thesis' numbers (``thesis-code-ablation/``): an agent of the thesis' code at a
 cell that carries one of its findings, each of its departures from the text turned off alone
 (``specs/thesis-code-ablation/<cell>-<switch>``: the switch as the code and off), each turned on
-alone from every switch off (``<cell>on-<switch>``), and every one off (``<cell>-all-off``: the
-correct agent, statistically). Each departure's effect is read by the sweep's own test of its two
-configurations, Holm-adjusted over the cell's departures. Mountain car's cells are quoted in goals
-(steps + total return), as its findings are.
+alone from every switch off (``<cell>on-<switch>``) or beside a few others (``<cell>with-<switch>``),
+and every one off (``<cell>-all-off``: the correct agent, statistically). Each departure's effect
+is read by the sweep's own test of its two configurations, Holm-adjusted over the cell's
+departures. Mountain car's cells are quoted in goals (steps + total return), as its findings are.
 
 A finding about a setting (trace decay, a step size) is carried by a cell of two settings: each
 variant's sweep runs the thesis' settings and one other (``<cell>-code``, ``<cell>-all-off``,
@@ -12,6 +12,7 @@ variant's sweep runs the thesis' settings and one other (``<cell>-code``, ``<cel
 makes it where, off alone, the gap changes from the code's significantly (Welch's test of the
 difference of the two gaps, Holm over the cell's departures) towards every switch off's."""
 
+from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -19,6 +20,7 @@ import numpy as np
 from core import stats
 from service.analysis.findings.measures import GREEK, Measured, num, p, table, value
 from service.analysis.findings.source import Block, Load
+from service.analysis.report import SweepData
 
 FOLDER = "thesis-code-ablation"
 
@@ -215,38 +217,66 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
     return block
 
 
-def _dip_shown(values: list[float], digits: int) -> str:
-    s = stats.summarize(values)
-    return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
+class DipSample(NamedTuple):
+    """A configuration read by its trials' dips: each trial's depth and where its deepest fall
+    starts (0: none), and the configuration, its mean in goals."""
+
+    depths: list[float]
+    starts: list[int]
+    config: dict[str, Any]
+
+    @classmethod
+    def of(cls, data: SweepData, **where: Any) -> "DipSample":
+        m = Measured.goals(data)
+        config = m.one(**where)
+        dips = m.dips(config)
+        return cls([d.depth for d in dips], [d.start for d in dips], {**config, "mean": config["mean"] + m.offset})
+
+    def depth(self) -> float:
+        return float(np.mean(self.depths))
+
+    def shown(self, digits: int) -> str:
+        """The mean depth ± its standard error."""
+        s = stats.summarize(self.depths)
+        return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
+
+    def falls(self) -> str:
+        """How many trials fall and recover at all, and where their deepest falls start."""
+        falling = [s for s in self.starts if s > 0]
+        if not falling:
+            return f"none of {len(self.starts)} trials falls"
+        first, last = min(falling), max(falling)
+        at = num(first) if first == last else f"{num(first)} … {num(last)}"
+        return f"{len(falling)} of {len(self.starts)} trials fall, starting at step {at}"
+
+    def described(self, digits: int) -> str:
+        return f"{self.shown(digits)} ({self.falls()}; goals {_shown(self.config, digits)})"
 
 
 class DipAlone(NamedTuple):
-    """A switch off alone at a cell read by its trials' dips: their depths, the configuration (its
-    mean in goals), the test of the depths against the code's and its Holm-adjusted p."""
+    """A switch off alone at a cell read by its trials' dips, the test of its depths against the
+    code's and its Holm-adjusted p."""
 
-    depths: list[float]
-    config: dict[str, Any]
+    sample: DipSample
     test: stats.Comparison
     holm: float | None
 
 
 class Dips(NamedTuple):
     """A cell read by how far each trial's goal rate falls and recovers at its worst: the code,
-    every switch off (each with its configuration, the mean in goals), and each switch off alone."""
+    every switch off, and each switch off alone."""
 
     stretch: int  # steps in each of a trial's twenty stretches
-    code: list[float]
-    code_config: dict[str, Any]
-    every_off: list[float]
-    off_config: dict[str, Any]
+    code: DipSample
+    every_off: DipSample
     alone: dict[str, DipAlone]
 
     def change(self, s: str) -> float:
         """How far switch ``s`` off alone moves the mean depth from the code's."""
-        return float(np.mean(self.alone[s].depths) - np.mean(self.code))
+        return self.alone[s].sample.depth() - self.code.depth()
 
     def towards(self, s: str) -> bool:
-        return bool((np.mean(self.every_off) - np.mean(self.code)) * self.change(s) > 0)
+        return (self.every_off.depth() - self.code.depth()) * self.change(s) > 0
 
     def by_change(self) -> list[str]:
         """The switches, the largest change of the depth first."""
@@ -263,19 +293,12 @@ def read_dips(load: Load, cell: str, switches: list[str]) -> Dips:
     """Each switch off alone from the code (sweeps ``<cell>-<switch>``) by the test the sweeps use
     for their own pairs (``core.stats.compare``) of the trials' depths, Holm over the switches."""
     data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
-    steps = data[f"{cell}-all-off"].spec["steps"]
-
-    def sample(key: str, **where: Any) -> tuple[list[float], dict[str, Any]]:
-        m = Measured.goals(data[key])
-        config = m.one(**where)
-        return [d.depth for d in m.dips(config)], {**config, "mean": config["mean"] + m.offset}
-
-    code = sample(f"{cell}-{switches[0]}", **{switches[0]: True})
-    alone = {s: sample(f"{cell}-{s}", **{s: False}) for s in switches}
-    tests = [stats.compare(code[0], alone[s][0]) for s in switches]
+    code = DipSample.of(data[f"{cell}-{switches[0]}"], **{switches[0]: True})
+    alone = {s: DipSample.of(data[f"{cell}-{s}"], **{s: False}) for s in switches}
+    tests = [stats.compare(code.depths, alone[s].depths) for s in switches]
     holm = stats.holm([t.p_value for t in tests])
-    return Dips(steps // 20, *code, *sample(f"{cell}-all-off"),
-                {s: DipAlone(*alone[s], t, h) for s, t, h in zip(switches, tests, holm, strict=True)})
+    return Dips(data[f"{cell}-all-off"].spec["steps"] // 20, code, DipSample.of(data[f"{cell}-all-off"]),
+                {s: DipAlone(alone[s], t, h) for s, t, h in zip(switches, tests, holm, strict=True)})
 
 
 def dips(cell: str, switches: list[str], digits: int = 1) -> Block:
@@ -286,23 +309,64 @@ def dips(cell: str, switches: list[str], digits: int = 1) -> Block:
         rows = []
         for s in c.by_change():
             a = c.alone[s]
-            rows.append([f"`{s}`", _dip_shown(a.depths, digits), num(c.change(s), digits),
+            rows.append([f"`{s}`", a.sample.shown(digits), num(c.change(s), digits),
                          f"{a.test.test}, {p(a.test.p_value)}", p(a.holm), "yes" if c.towards(s) else "no",
-                         _shown(a.config, digits)])
+                         a.sample.falls(), _shown(a.sample.config, digits)])
         moved = [f"`{s}` by {num(c.change(s), digits)}" for s in c.makers()]
         lead = (f"The deepest fall and recovery of the goals per {num(c.stretch)} steps, as the code (every switch "
-                f"on): {_dip_shown(c.code, digits)} (goals {_shown(c.code_config, digits)}); every switch off: "
-                f"{_dip_shown(c.every_off, digits)} (goals {_shown(c.off_config, digits)}). Each switch turned off "
-                f"alone: {len(moved)} of {len(switches)} change the depth significantly (Holm over the "
+                f"on): {c.code.described(digits)}; every switch off: {c.every_off.described(digits)}. Each switch "
+                f"turned off alone: {len(moved)} of {len(switches)} change the depth significantly (Holm over the "
                 f"{len(switches)}, p < 0.05) towards every switch off's: {'; '.join(moved) or 'none'}.")
         header = ["departure", "depth, off alone (mean ± se)", "change", "test, p", "Holm",
-                  "towards every switch off", "goals, off alone"]
+                  "towards every switch off", "off alone: the trials' falls", "goals, off alone"]
         return "\n".join([lead, "", table(header, rows)])
     return block
 
 
+class DipWith(NamedTuple):
+    """One switch turned on beside others from every switch off (sweep ``<cell>with-<switch>``):
+    the trials' dips without it and with it, and the test of their depths."""
+
+    without: DipSample
+    with_it: DipSample
+    test: stats.Comparison
+
+    def makes(self) -> bool:
+        """Whether turning it on deepens the dip significantly."""
+        p_value = self.test.p_value
+        return p_value is not None and p_value < 0.05 and self.with_it.depth() > self.without.depth()
+
+
+def read_dip_with(load: Load, cell: str, switch: str) -> DipWith:
+    key = f"{cell}with-{switch}"
+    data = load(FOLDER, [key])[key]
+    without, with_it = DipSample.of(data, **{switch: False}), DipSample.of(data, **{switch: True})
+    return DipWith(without, with_it, stats.compare(without.depths, with_it.depths))
+
+
+def _listed(names: Sequence[str]) -> str:
+    quoted = [f"`{n}`" for n in names]
+    return " and ".join(quoted) if len(quoted) < 3 else f"{', '.join(quoted[:-1])} and {quoted[-1]}"
+
+
+def _dip_with_shown(c: DipWith, switch: str, together: Sequence[str], digits: int) -> str:
+    return (f"`{switch}` with {_listed(together)} (depth {c.without.shown(digits)} → {c.with_it.shown(digits)}, "
+            f"p = {p(c.test.p_value)})")
+
+
+def dip_with(cell: str, switch: str, together: Sequence[str], digits: int = 1) -> Block:
+    """A switch turned on beside ``together`` (the departures it acts with) from every switch off,
+    read by the trials' dips: whether those departures together make the dip."""
+    def block(load: Load) -> str:
+        c = read_dip_with(load, cell, switch)
+        return (f"Every switch off but {_listed(together)}: with `{switch}` off, the deepest fall and recovery "
+                f"{c.without.described(digits)}; with it on, {c.with_it.described(digits)}; {c.test.test}, "
+                f"p = {p(c.test.p_value)}.")
+    return block
+
+
 def _dip_makers(cell: Dips, digits: int) -> str:
-    return "; ".join(f"`{s}` (depth {_dip_shown(cell.code, digits)} → {_dip_shown(cell.alone[s].depths, digits)}, "
+    return "; ".join(f"`{s}` (depth {cell.code.shown(digits)} → {cell.alone[s].sample.shown(digits)}, "
                      f"Holm p = {p(cell.alone[s].holm)})" for s in cell.makers()) or "none"
 
 
@@ -318,6 +382,7 @@ class Finding(NamedTuple):
     goals: bool = False  # means in goals (mountain car)
     setting: str = ""  # a cell of two settings: the parameter they differ in
     dip: bool = False  # a cell read by its trials' dips (the finding is a learning curve's shape)
+    together: tuple[str, ...] = ()  # a dip cell: ``on`` turned on beside these (sweeps ``<cell>with-<switch>``)
 
 
 def summary(findings: list[Finding], digits: int = 1) -> Block:
@@ -333,13 +398,18 @@ def summary(findings: list[Finding], digits: int = 1) -> Block:
                 off = _gap_makers(cell, digits)
             elif f.dip:
                 dipping = read_dips(load, f.cell, f.off)
-                ends = f"depth {_dip_shown(dipping.code, digits)} / {_dip_shown(dipping.every_off, digits)}"
+                ends = f"depth {dipping.code.shown(digits)} / {dipping.every_off.shown(digits)}"
                 off = _dip_makers(dipping, digits)
             else:
                 code, every_off, _, _ = _read(load, f.cell, f.off, True, f.goals)
                 ends = f"{_shown(code, digits)} / {_shown(every_off, digits)}"
                 off = _makers(load, f.cell, f.off, True, digits, f.goals)
-            rows.append([f.finding, f.correct, ends, off, _makers(load, f.cell, f.on, False, digits, f.goals)])
+            if f.dip and f.on:
+                made = [(s, c) for s in f.on if (c := read_dip_with(load, f.cell, s)).makes()]
+                on = "; ".join(_dip_with_shown(c, s, f.together, digits) for s, c in made) or "none"
+            else:
+                on = _makers(load, f.cell, f.on, False, digits, f.goals)
+            rows.append([f.finding, f.correct, ends, off, on])
         return table(["thesis' finding", "correct agents", "the code's agent at the cell: as the code / every "
                       "switch off", "off alone, moves it towards every switch off", "on alone (every other off), "
                       "moves it towards the code"], rows)
@@ -357,6 +427,9 @@ MOUNTAINCAR_TRUNCATED = ["fixed_start", "terminal_value_zero", "greedy_nan", "sh
 
 # the clipped agent is also subject to the code's unclipped samples
 MOUNTAINCAR_AVGREWARD = [*MOUNTAINCAR_TRUNCATED, "unconfined_types"]
+
+# how the code's clipped agent climbs: its greedy type stuck "backward", whose samples push forward too
+MOUNTAINCAR_CLIMBING = ("greedy_nan", "unconfined_types")
 
 BLOCKS: dict[str, Block] = {
     "ablation-summary": summary([
@@ -391,7 +464,12 @@ BLOCKS: dict[str, Block] = {
         Finding("Mountain car (fig. 4.14): clipped CATV at 8 of its 16 step-size settings at zero return (here "
                 "α_w 0.001, α_θ 0.001)",
                 "clipped CATV reaches the goal at every setting of the figure's grid",
-                "mc-clipped", MOUNTAINCAR_AVGREWARD, ["greedy_nan"], goals=True)]),
+                "mc-clipped", MOUNTAINCAR_AVGREWARD, ["greedy_nan"], goals=True),
+        Finding("Mountain car (fig. 4.18): CATV's learning curve dips near 400,000 steps in every trial (here "
+                "α_w 0.01, α_θ 0.01; the deepest fall and recovery of a trial's goals per 50,000 steps)",
+                "no dip in the mean curve: a correct clipped CATV's seeds fall, if at all, at scattered times",
+                "mc-dip", MOUNTAINCAR_AVGREWARD, ["stale_unchosen"], goals=True, dip=True,
+                together=MOUNTAINCAR_CLIMBING)]),
     "ablation-cartpole-dac-off": alone("cp-dac", CARTPOLE_DAC_OFF, base=True),
     "ablation-cartpole-dac-on": alone("cp-dac", CARTPOLE_DAC, base=False),
     "ablation-mountaincar-truncated-off": alone("mc-truncated", MOUNTAINCAR_TRUNCATED, base=True, goals=True),
@@ -408,4 +486,6 @@ BLOCKS: dict[str, Block] = {
     "ablation-mountaincar-avgreward-on": alone("mc-avgreward", ["greedy_nan"], base=False, goals=True),
     "ablation-mountaincar-epsilon-on": alone("mc-epsilon", ["greedy_nan"], base=False, goals=True),
     "ablation-mountaincar-clipped-on": alone("mc-clipped", ["greedy_nan"], base=False, goals=True),
+    "ablation-mountaincar-dip-off": dips("mc-dip", MOUNTAINCAR_AVGREWARD),
+    "ablation-mountaincar-dip-with": dip_with("mc-dip", "stale_unchosen", MOUNTAINCAR_CLIMBING),
 }
