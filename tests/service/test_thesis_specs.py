@@ -84,7 +84,7 @@ def test_every_comparison_names_shipped_sweeps():
 
 
 # the thesis' label of a double actor-critic step size -> what the flag it was passed as drives in the
-# code (docs/design.md §13: the thesis' DAC labels are swapped), checked here against THESIS-CODE.md §5
+# code (docs/design.md §13: the thesis' DAC labels are swapped)
 CODE_NAMES = {"alpha_theta": "alpha_w_hat", "alpha_w": "alpha_theta_hat", "alpha_theta_hat": "alpha_theta",
               "alpha_w_hat": "alpha_w"}
 
