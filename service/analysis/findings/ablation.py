@@ -411,8 +411,8 @@ def summary(findings: list[Finding], digits: int = 1) -> Block:
                 on = _makers(load, f.cell, f.on, False, digits, f.goals)
             rows.append([f.finding, f.correct, ends, off, on])
         return table(["thesis' finding", "correct agents", "the code's agent at the cell: as the code / every "
-                      "switch off", "off alone, moves it towards every switch off", "on alone (every other off), "
-                      "moves it towards the code"], rows)
+                      "switch off", "off alone, moves it towards every switch off", "on alone (or with those named; "
+                      "every other off), moves it towards the code"], rows)
     return block
 
 
