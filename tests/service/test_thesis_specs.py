@@ -126,10 +126,10 @@ def base_config(cell: str, which: str) -> dict:
 @pytest.mark.parametrize("path", ABLATION, ids=lambda p: p.stem)
 def test_an_ablation_spec_turns_one_switch_off_at_its_cell(path):
     """specs/thesis-code-ablation/<cell>-<switch>: the cell's parameters, that switch as the code
-    and off, or (cells ``*on``) every other switch off and that one off and on (cells ``*with``: every
-    other off but a few); <cell>-all-off
-    every switch off; its cell the same in every spec. A cell of two settings (SETTING_CELLS):
-    that switch off at both, its first the base cell's configuration."""
+    and off, or (cells ``*on``) every other switch off and that one off and on (cells ``*with``:
+    every other off but a few, WITH_CELLS); <cell>-all-off every switch off; its cell the same in
+    every spec. A cell of two settings (SETTING_CELLS): that switch off at both, its first the base
+    cell's configuration."""
     from core.thesis_code import SWITCHES
 
     spec = SweepSpec(**json.loads(path.read_text()))

@@ -12,13 +12,12 @@ variant's sweep runs the thesis' settings and one other (``<cell>-code``, ``<cel
 makes it where, off alone, the gap changes from the code's significantly (Welch's test of the
 difference of the two gaps, Holm over the cell's departures) towards every switch off's."""
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any, NamedTuple
 
-import numpy as np
-
 from core import stats
-from service.analysis.findings.measures import GREEK, Measured, num, p, table, value
+from service.analysis.findings.measures import GREEK, DipSample, Measured, num, p, table, value
 from service.analysis.findings.source import Block, Load
 from service.analysis.report import SweepData
 
@@ -127,7 +126,32 @@ class Alone(NamedTuple):
     holm: float | None
 
 
-class Gaps(NamedTuple):
+class _Ablated:
+    """A cell read by one number per variant (a gap, a depth): what its switches off alone did.
+    Each kind says how far a switch moves that number (``change``) and whether towards every
+    switch off's (``towards``); ``alone`` holds each switch's reading with its Holm-adjusted p."""
+
+    alone: Mapping[str, Any]
+
+    def change(self, s: str) -> float:
+        raise NotImplementedError
+
+    def towards(self, s: str) -> bool:
+        raise NotImplementedError
+
+    def by_change(self) -> list[str]:
+        """The switches, the largest change first."""
+        return sorted(self.alone, key=lambda s: -abs(self.change(s)))
+
+    def makers(self) -> list[str]:
+        """The switches whose removal alone moves the number significantly (Holm p < 0.05) towards
+        every switch off's, the largest change first."""
+        return [s for s in self.by_change()
+                if (holm := self.alone[s].holm) is not None and holm < 0.05 and self.towards(s)]
+
+
+@dataclass(frozen=True)
+class Gaps(_Ablated):
     """A cell of two settings read: the code, every switch off, and each switch off alone."""
 
     values: tuple[Any, Any]
@@ -141,16 +165,6 @@ class Gaps(NamedTuple):
 
     def towards(self, s: str) -> bool:
         return (self.every_off.size - self.code.size) * self.change(s) > 0
-
-    def by_change(self) -> list[str]:
-        """The switches, the largest change of the gap first."""
-        return sorted(self.alone, key=lambda s: -abs(self.change(s)))
-
-    def makers(self) -> list[str]:
-        """The switches whose removal alone moves the gap significantly towards every switch off's,
-        the largest change first."""
-        return [s for s in self.by_change()
-                if (holm := self.alone[s].holm) is not None and holm < 0.05 and self.towards(s)]
 
 
 def _summary(config: dict[str, Any]) -> stats.Summary:
@@ -217,40 +231,13 @@ def between(cell: str, setting: str, switches: list[str], thesis_name: str = "",
     return block
 
 
-class DipSample(NamedTuple):
-    """A configuration read by its trials' dips: each trial's depth and where its deepest fall
-    starts (0: none), and the configuration, its mean in goals."""
+def _dip_sample(data: SweepData, **where: Any) -> DipSample:
+    m = Measured.goals(data)
+    return DipSample.of(m, m.one(**where))
 
-    depths: list[float]
-    starts: list[int]
-    config: dict[str, Any]
 
-    @classmethod
-    def of(cls, data: SweepData, **where: Any) -> "DipSample":
-        m = Measured.goals(data)
-        config = m.one(**where)
-        dips = m.dips(config)
-        return cls([d.depth for d in dips], [d.start for d in dips], {**config, "mean": config["mean"] + m.offset})
-
-    def depth(self) -> float:
-        return float(np.mean(self.depths))
-
-    def shown(self, digits: int) -> str:
-        """The mean depth ± its standard error."""
-        s = stats.summarize(self.depths)
-        return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
-
-    def falls(self) -> str:
-        """How many trials fall and recover at all, and where their deepest falls start."""
-        falling = [s for s in self.starts if s > 0]
-        if not falling:
-            return f"none of {len(self.starts)} trials falls"
-        first, last = min(falling), max(falling)
-        at = num(first) if first == last else f"{num(first)} … {num(last)}"
-        return f"{len(falling)} of {len(self.starts)} trials fall, starting at step {at}"
-
-    def described(self, digits: int) -> str:
-        return f"{self.shown(digits)} ({self.falls()}; goals {_shown(self.config, digits)})"
+def _described(sample: DipSample, digits: int) -> str:
+    return f"{sample.shown(digits)} ({sample.falls()}; goals {_shown(sample.config, digits)})"
 
 
 class DipAlone(NamedTuple):
@@ -262,7 +249,8 @@ class DipAlone(NamedTuple):
     holm: float | None
 
 
-class Dips(NamedTuple):
+@dataclass(frozen=True)
+class Dips(_Ablated):
     """A cell read by how far each trial's goal rate falls and recovers at its worst: the code,
     every switch off, and each switch off alone."""
 
@@ -278,26 +266,16 @@ class Dips(NamedTuple):
     def towards(self, s: str) -> bool:
         return (self.every_off.depth() - self.code.depth()) * self.change(s) > 0
 
-    def by_change(self) -> list[str]:
-        """The switches, the largest change of the depth first."""
-        return sorted(self.alone, key=lambda s: -abs(self.change(s)))
-
-    def makers(self) -> list[str]:
-        """The switches whose removal alone changes the depth significantly towards every switch
-        off's, the largest change first."""
-        return [s for s in self.by_change()
-                if (holm := self.alone[s].holm) is not None and holm < 0.05 and self.towards(s)]
-
 
 def read_dips(load: Load, cell: str, switches: list[str]) -> Dips:
     """Each switch off alone from the code (sweeps ``<cell>-<switch>``) by the test the sweeps use
     for their own pairs (``core.stats.compare``) of the trials' depths, Holm over the switches."""
     data = load(FOLDER, [f"{cell}-{s}" for s in switches] + [f"{cell}-all-off"])
-    code = DipSample.of(data[f"{cell}-{switches[0]}"], **{switches[0]: True})
-    alone = {s: DipSample.of(data[f"{cell}-{s}"], **{s: False}) for s in switches}
+    code = _dip_sample(data[f"{cell}-{switches[0]}"], **{switches[0]: True})
+    alone = {s: _dip_sample(data[f"{cell}-{s}"], **{s: False}) for s in switches}
     tests = [stats.compare(code.depths, alone[s].depths) for s in switches]
     holm = stats.holm([t.p_value for t in tests])
-    return Dips(data[f"{cell}-all-off"].spec["steps"] // 20, code, DipSample.of(data[f"{cell}-all-off"]),
+    return Dips(data[f"{cell}-all-off"].spec["steps"] // 20, code, _dip_sample(data[f"{cell}-all-off"]),
                 {s: DipAlone(alone[s], t, h) for s, t, h in zip(switches, tests, holm, strict=True)})
 
 
@@ -314,7 +292,7 @@ def dips(cell: str, switches: list[str], digits: int = 1) -> Block:
                          a.sample.falls(), _shown(a.sample.config, digits)])
         moved = [f"`{s}` by {num(c.change(s), digits)}" for s in c.makers()]
         lead = (f"The deepest fall and recovery of the goals per {num(c.stretch)} steps, as the code (every switch "
-                f"on): {c.code.described(digits)}; every switch off: {c.every_off.described(digits)}. Each switch "
+                f"on): {_described(c.code, digits)}; every switch off: {_described(c.every_off, digits)}. Each switch "
                 f"turned off alone: {len(moved)} of {len(switches)} change the depth significantly (Holm over the "
                 f"{len(switches)}, p < 0.05) towards every switch off's: {'; '.join(moved) or 'none'}.")
         header = ["departure", "depth, off alone (mean ± se)", "change", "test, p", "Holm",
@@ -340,7 +318,7 @@ class DipWith(NamedTuple):
 def read_dip_with(load: Load, cell: str, switch: str) -> DipWith:
     key = f"{cell}with-{switch}"
     data = load(FOLDER, [key])[key]
-    without, with_it = DipSample.of(data, **{switch: False}), DipSample.of(data, **{switch: True})
+    without, with_it = _dip_sample(data, **{switch: False}), _dip_sample(data, **{switch: True})
     return DipWith(without, with_it, stats.compare(without.depths, with_it.depths))
 
 
@@ -360,7 +338,7 @@ def dip_with(cell: str, switch: str, together: Sequence[str], digits: int = 1) -
     def block(load: Load) -> str:
         c = read_dip_with(load, cell, switch)
         return (f"Every switch off but {_listed(together)}: with `{switch}` off, the deepest fall and recovery "
-                f"{c.without.described(digits)}; with it on, {c.with_it.described(digits)}; {c.test.test}, "
+                f"{_described(c.without, digits)}; with it on, {_described(c.with_it, digits)}; {c.test.test}, "
                 f"p = {p(c.test.p_value)}.")
     return block
 

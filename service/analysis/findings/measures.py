@@ -7,8 +7,11 @@ database, never typed."""
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
+import numpy as np
+
+from core import stats
 from service.analysis.report import Dip, SweepData, deepest_dip
 
 GREEK = {"alpha_w": "α_w", "alpha_theta": "α_θ", "alpha_w_hat": "α̂_w", "alpha_theta_hat": "α̂_θ",
@@ -124,6 +127,41 @@ def significant(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
 
 def same(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     return [r for r in rows if not r["significant"]]
+
+
+class DipSample(NamedTuple):
+    """A configuration read by its trials' dips: each trial's depth and where its deepest fall
+    starts (0: none), and the configuration, its mean with the sweep's offset (in goals)."""
+
+    depths: list[float]
+    starts: list[int]
+    config: dict[str, Any]
+
+    @classmethod
+    def of(cls, m: Measured, config: dict[str, Any]) -> "DipSample":
+        dips = m.dips(config)
+        return cls([d.depth for d in dips], [d.start for d in dips], {**config, "mean": config["mean"] + m.offset})
+
+    def depth(self) -> float:
+        return float(np.mean(self.depths))
+
+    def shown(self, digits: int) -> str:
+        """The mean depth ± its standard error."""
+        s = stats.summarize(self.depths)
+        return f"{num(s.mean or 0.0, digits)} ± {num(s.se or 0.0, digits)}"
+
+    def falling(self) -> list[int]:
+        """Where the deepest fall starts, of each trial that falls and recovers at all."""
+        return [s for s in self.starts if s > 0]
+
+    def falls(self) -> str:
+        """How many trials fall and recover at all, and where their deepest falls start."""
+        falling = self.falling()
+        if not falling:
+            return f"none of {len(self.starts)} trials falls"
+        first, last = min(falling), max(falling)
+        at = num(first) if first == last else f"{num(first)} … {num(last)}"
+        return f"{len(falling)} of {len(self.starts)} trials fall, starting at step {at}"
 
 
 def num(x: float, digits: int = 0) -> str:

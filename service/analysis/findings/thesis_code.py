@@ -9,14 +9,13 @@ rows translate back."""
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-
 from core import stats
 from core.thesis_code import THESIS_LABELS
 from service.analysis.findings import cartpole, mountaincar
 from service.analysis.findings.intervals import FIG_4_9, FIG_4_17, figure
 from service.analysis.findings.measures import (
     GREEK,
+    DipSample,
     Measured,
     g,
     num,
@@ -251,19 +250,19 @@ def _mc_curves(clip: Measured, single: Measured) -> list[str]:
     how far each seed's goal rate falls and recovers at its worst (``report.deepest_dip``)."""
     steps = clip.data.spec["steps"]
     best = {"clipped CATV": (clip, clip.best()), "single-level": (single, single.best())}
-    dips = {name: m.dips(c) for name, (m, c) in best.items()}
+    dips = {name: DipSample.of(m, c) for name, (m, c) in best.items()}
     first = {name: first_goal(m.curve(c), steps) for name, (m, c) in best.items()}
-    depths = {name: [d.depth for d in ds] for name, ds in dips.items()}
-    test = stats.compare(depths["clipped CATV"], depths["single-level"])
-    starts = [d.start for d in dips["clipped CATV"] if d.depth > 0]
+    catv, lone = dips["clipped CATV"], dips["single-level"]
+    test = stats.compare(catv.depths, lone.depths)
+    starts = catv.falling()
 
     def shown(name: str) -> str:
         m, c = best[name]
         at = "never" if first[name] is None else f"by step {first[name]:,}"
         return (f"{name}'s best ({m.setting(c)}) reaches half a goal on average {at}; its seeds' deepest fall and "
-                f"recovery of the goals per {steps // 20:,} steps: {span(depths[name])}")
-    dip = test.significant and np.mean(depths["clipped CATV"]) > np.mean(depths["single-level"]) and \
-        len(starts) == len(depths["clipped CATV"]) and all(300_000 <= s < 500_000 for s in starts)
+                f"recovery of the goals per {steps // 20:,} steps: {span(dips[name].depths)}")
+    dip = test.significant and catv.depth() > lone.depth() and \
+        len(starts) == len(catv.depths) and all(300_000 <= s < 500_000 for s in starts)
     return [mountaincar.CURVES,
             f"{shown('clipped CATV')}, starting at {span(starts or [0])} steps in the {len(starts)} seeds that fall; "
             f"{shown('single-level')} (the depths' {test.test} test, p = {p(test.p_value)})",
