@@ -7,7 +7,7 @@ from itertools import combinations
 from typing import Any
 
 import numpy as np
-from sqlalchemy import Float, and_, cast, func, select
+from sqlalchemy import ColumnElement, Float, Select, and_, cast, func, select
 from sqlalchemy.orm import Session
 
 from core import stats
@@ -49,7 +49,8 @@ def _configs(session: Session, sweep_id: int) -> list[tuple[int, dict[str, Any]]
         .where(SweepConfig.sweep_id == sweep_id).order_by(SweepConfig.position)).tuples()]
 
 
-def _done(sweep_id: int) -> Any:
+def _done(sweep_id: int) -> ColumnElement[bool]:
+    """The condition that a trial is one of the sweep's done trials."""
     return and_(SweepTrial.trial_id == Trial.id, SweepTrial.sweep_id == sweep_id,
                 Trial.status == TrialStatus.done.value)
 
@@ -222,7 +223,7 @@ def trial_curves(*, session: Session, sweep_id: int) -> dict[int, np.ndarray]:
     return {tid: np.frombuffer(blob, dtype="<f8") for tid, _, blob in session.execute(_done_curves(sweep_id)).all()}
 
 
-def _done_curves(sweep_id: int) -> Any:
+def _done_curves(sweep_id: int) -> Select[tuple[int, int, bytes | None]]:
     """(trial id, configuration id, curve) of the sweep's done trials."""
     return (select(Trial.id, Trial.config_id, Trial.curve).join(SweepTrial, SweepTrial.trial_id == Trial.id)
             .where(SweepTrial.sweep_id == sweep_id, Trial.status == TrialStatus.done))
