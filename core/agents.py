@@ -40,6 +40,8 @@ from core.traces import (
     add_pending,
     commit_group,
     committed_values,
+    mark_moves,
+    mark_state,
     move_to,
     moved_committed_values,
     refresh_overlaps,
@@ -126,12 +128,14 @@ def choose_softmax_type(probs, u):
 
 
 @compiled
-def run_agent(agent, constants, coder, history, critics, actors, steps, curve_points, agent_rng, env_rng, record):
+def run_agent(agent, constants, coder, history, critics, actors, written, steps, curve_points, agent_rng, env_rng,
+              record):
     """Run one trial; returns (total_return, events, curve).
 
     ``agent`` (Agent), ``constants`` (the environment's), ``coder`` (core.tiles.TileCoder),
-    ``history``, ``critics`` and ``actors`` (core.traces); ``record`` (float64[steps, 2], or
-    0 rows for none) receives each step's type and action.
+    ``history``, ``critics``, ``actors`` and ``written`` (core.traces: it gets the rows of
+    the weights the trial may write); ``record`` (float64[steps, 2], or 0 rows for none)
+    receives each step's type and action.
     """
     n = agent.n_types
     double = agent.double
@@ -174,6 +178,7 @@ def run_agent(agent, constants, coder, history, critics, actors, steps, curve_po
     tile_indices_into(env_observe(constants, state, observed), coder.low, coder.high, coder.width, coder.tiles,
                       coder.offsets, idx, cell)
     start_history(history, idx)
+    mark_state(idx, written)
     refresh_overlaps(critics, history)
     refresh_overlaps(actors, history)
     committed_values(critics, sizes, idx, c_comm)
@@ -283,6 +288,7 @@ def run_agent(agent, constants, coder, history, critics, actors, steps, curve_po
                 a_step[2 * n + e] = agent.alpha_theta_hat * delta_hat
         step_group(actors, t, a_g, a_step)
         if (t + 1) % COMMIT_EVERY == 0:
+            mark_moves(history, t, written)
             commit_group(critics, history, t)
             commit_group(actors, history, t)
             committed_values(critics, sizes, idx, c_comm_next)

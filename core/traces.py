@@ -110,17 +110,95 @@ def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) ->
                    np.zeros(ring, dtype=np.int64), np.zeros(1, dtype=np.int64))
 
 
-def make_group(n_features: int, class_w: np.ndarray, lam: float, threshold: float,
-               ring: int, initial: np.ndarray) -> Group:
-    """A group of ``len(class_w)`` learners (``class_w[k]``: its 3 class weights), weights
-    starting at ``initial[k]`` on every feature."""
+def initial_weights(n_features: int, initial: np.ndarray) -> np.ndarray:
+    """float64[n_features, K]: learner k's weight ``initial[k]`` on every feature."""
+    # the allocator's zero pages when every weight starts at 0; else a tiled row (a broadcast
+    # assignment to the strided columns takes 9 times as long)
+    k = len(initial)
+    return np.zeros((n_features, k)) if not initial.any() else np.tile(initial, n_features).reshape(n_features, k)
+
+
+def make_group(w: np.ndarray, class_w: np.ndarray, lam: float, threshold: float, ring: int) -> Group:
+    """A group of ``len(class_w)`` learners (``class_w[k]``: its 3 class weights) on the
+    weights ``w`` (``initial_weights``, or a workspace's table reset to them)."""
     k = len(class_w)
     length = trace_length(lam, threshold)
-    # the allocator's zero pages when every weight starts at 0; else a tiled row (a broadcast
-    # assignment to the strided columns takes 9 times as long: a tiny trial's largest cost)
-    w = np.zeros((n_features, k)) if not initial.any() else np.tile(initial, n_features).reshape(n_features, k)
     return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((k, ring)), np.zeros((k, ring)),
                  np.zeros((k, ring)), decays(lam, length), np.full(1, -1, dtype=np.int64))
+
+
+class Written(NamedTuple):
+    """The rows of the weights a trial may have written: every feature of a state it stored.
+    A workspace (``core.workspace``) resets those rows alone to reuse the tables."""
+
+    marked: np.ndarray  # bool[n_features]: whether a row is in ``rows``
+    rows: np.ndarray  # FEATURE[n_features]: the marked rows, the first ``n_rows[0]`` of them
+    n_rows: np.ndarray  # int64[1]
+    upto: np.ndarray  # int64[1]: the last step whose move is marked
+
+
+def no_rows_written(n_features: int) -> Written:
+    """Nothing marked yet, for ``n_features`` rows (0: a trial that marks nothing)."""
+    return Written(np.zeros(n_features, dtype=np.bool_), np.empty(n_features, dtype=FEATURE),
+                   np.zeros(1, dtype=np.int64), np.full(1, -1, dtype=np.int64))
+
+
+@compiled
+def mark_state(idx, written):
+    """Mark the active features ``idx`` (the first state's) as possibly written."""
+    marked, rows, n_rows = written.marked, written.rows, written.n_rows
+    for p in range(idx.shape[0] if marked.shape[0] > 0 else 0):
+        f = idx[p]
+        if not marked[f]:
+            marked[f] = True
+            rows[n_rows[0]] = f
+            n_rows[0] += 1
+
+
+@compiled
+def mark_moves(history, t, written):
+    """Mark the features that the moves of the steps since the last mark up to t brought in.
+
+    Weights are written only at commits, and only on the features of the committed states:
+    the first state's and those these moves brought in.  Called at least once every ring
+    of steps, before the moves' records are overwritten, and before the commit they feed.
+    The marking is written out here, not in a helper both share: inlined, the helper made
+    numba count references to the arrays (tests/core/test_compiled.py)."""
+    marked, rows, n_rows, upto = written.marked, written.rows, written.n_rows, written.upto
+    ev_new, ev_start, ev_n = history.ev_new, history.ev_start, history.ev_n
+    ring = ev_start.shape[0]
+    # none where the trial's tables are not to be reused (an empty range, not a branch: numba
+    # counts references in a branch around the loops)
+    for j in range(upto[0] + 1 if marked.shape[0] > 0 else t + 1, t + 1):
+        s = j % ring
+        start = ev_start[s]
+        for q in range(start, start + ev_n[s]):
+            f = ev_new[q]
+            if not marked[f]:
+                marked[f] = True
+                rows[n_rows[0]] = f
+                n_rows[0] += 1
+    upto[0] = t
+
+
+@compiled
+def reset_rows(w, written, initial):
+    """w[f] = initial on every marked row f: a table given back is then exactly a fresh one."""
+    rows, n_rows = written.rows, written.n_rows
+    for i in range(n_rows[0]):
+        f = rows[i]
+        for k in range(initial.shape[0]):
+            w[f, k] = initial[k]
+
+
+@compiled
+def forget_rows(written):
+    """Nothing marked again (after every table of the trial is reset)."""
+    marked, rows, n_rows, upto = written.marked, written.rows, written.n_rows, written.upto
+    for i in range(n_rows[0]):
+        marked[rows[i]] = False
+    n_rows[0] = 0
+    upto[0] = -1
 
 
 def decays(lam: float, length: int) -> np.ndarray:

@@ -3,7 +3,7 @@
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -15,6 +15,7 @@ from core.policy import initial_sigma_preference
 from core.thesis_code import code_trial
 from core.tiles import TileCoder, make_tile_coder
 from core.traces import Group, History, make_group, make_history, trace_length
+from core.workspace import Tables, Workspace, fresh_tables, worth_reusing
 
 # The version of run_trial's results.  Bump it with any change to core that gives a
 # configuration and seed a different result (tests/core/test_golden.py tells): it is
@@ -42,8 +43,19 @@ def trial_streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
     return np.random.Generator(np.random.PCG64(agent)), np.random.Generator(np.random.PCG64(env))
 
 
-def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tuple[History, Group, Group]:
-    """The shared history and the critic and actor groups, with the initial weights of design §3."""
+class Learners(NamedTuple):
+    history: History
+    critics: Group
+    actors: Group
+    tables: Tables  # their weights, and the rows a trial writes
+    critic_init: np.ndarray  # each critic's initial weight
+    actor_init: np.ndarray  # each actor's
+
+
+def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder,
+                   workspace: Workspace | None = None) -> Learners:
+    """The shared history and the critic and actor groups, with the initial weights of design §3
+    (on tables lent by ``workspace`` where one is given: they mark the rows the trial writes)."""
     n = r["n_types"]
     double = algorithm == "double_ac"
     cw = coder.class_weights
@@ -54,18 +66,18 @@ def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> tu
     # a constant per feature, as the active weights sum to the same for every state
     per_feature = 1.0 / float(coder.weights.sum())
     centres = -1.0 + (np.arange(n) + 0.5) * (2.0 / n)
+    critic_init = np.zeros(len(critic_cw))
     actor_init = np.zeros(len(actor_cw))
     actor_init[0 : 2 * n : 2] = centres * per_feature
     actor_init[1 : 2 * n : 2] = initial_sigma_preference() * per_feature
+    tables = (workspace.lend if workspace is not None else fresh_tables)(coder.n_features, critic_init, actor_init)
     thr = r["trace_threshold"]
     longest = max(trace_length(r["lambda_w"], thr), trace_length(r["lambda_theta"], thr))
     history = make_history(coder.n_active, coder.sizes, len(coder.low), longest)
     ring = history.ring_idx.shape[0]
-    critics = make_group(coder.n_features, np.array(critic_cw), r["lambda_w"], thr, ring,
-                         np.zeros(len(critic_cw)))
-    actors = make_group(coder.n_features, np.array(actor_cw), r["lambda_theta"], thr, ring,
-                        actor_init)
-    return history, critics, actors
+    critics = make_group(tables.critic_w, np.array(critic_cw), r["lambda_w"], thr, ring)
+    actors = make_group(tables.actor_w, np.array(actor_cw), r["lambda_theta"], thr, ring)
+    return Learners(history, critics, actors, tables, critic_init, actor_init)
 
 
 def agent_settings(algorithm: str, r: Mapping[str, Any]) -> Agent:
@@ -86,9 +98,11 @@ def run_trial(
     steps: int,
     seed: int,
     curve_points: int = 100,
+    workspace: Workspace | None = None,
 ) -> TrialResult:
-    """Run one trial; the same inputs give bit-identical results in any process."""
-    return run_trial_recorded(env, algorithm, params, steps, seed, curve_points)[0]
+    """Run one trial; the same inputs give bit-identical results in any process.  Trials run
+    one after another may share a ``workspace`` (``core.workspace``): the same results, sooner."""
+    return run_trial_recorded(env, algorithm, params, steps, seed, curve_points, workspace=workspace)[0]
 
 
 def run_trial_recorded(
@@ -99,6 +113,7 @@ def run_trial_recorded(
     seed: int,
     curve_points: int = 100,
     record: bool = False,
+    workspace: Workspace | None = None,
 ) -> tuple[TrialResult, np.ndarray]:
     """``run_trial``, and with ``record`` each step's (type, action) as float64[steps, 2]."""
     r = resolve_params(env, algorithm, params)
@@ -112,14 +127,21 @@ def run_trial_recorded(
     if algorithm in THESIS:
         return _thesis_trial(env, algorithm, r, steps, seed, curve_points, record)
     coder = make_tile_coder(env, r)
-    history, critics, actors = build_learners(algorithm, r, coder)
+    if workspace is not None and not worth_reusing(steps, coder.n_active, coder.n_features):
+        workspace = None
+    learners = build_learners(algorithm, r, coder, workspace)
     agent_rng, env_rng = trial_streams(seed)
     actions = np.zeros((steps if record else 0, 2))
     start, cpu = time.perf_counter(), time.thread_time()
-    total, events, curve = run_agent(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
-                                     history, critics, actors, steps, curve_points, agent_rng, env_rng, actions)
-    return TrialResult(float(total), int(events), curve, steps, time.perf_counter() - start,
-                       time.thread_time() - cpu), actions
+    try:
+        total, events, curve = run_agent(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
+                                         learners.history, learners.critics, learners.actors, learners.tables.written,
+                                         steps, curve_points, agent_rng, env_rng, actions)
+    finally:
+        seconds, cpu = time.perf_counter() - start, time.thread_time() - cpu
+        if workspace is not None:
+            workspace.give_back(learners.tables, learners.critic_init, learners.actor_init)
+    return TrialResult(float(total), int(events), curve, steps, seconds, cpu), actions
 
 
 def _thesis_trial(env: str, algorithm: str, r: Mapping[str, Any], steps: int, seed: int, curve_points: int,

@@ -17,6 +17,7 @@ import ray
 
 import core
 from core.trial import TrialResult
+from core.workspace import Workspace
 from service.store.queue import ClaimedTrial
 
 # system failures (a dead worker process) are retried; an exception in the trial is data
@@ -35,12 +36,15 @@ class Outcome:
 
 
 def run_batch(trials: Sequence[ClaimedTrial], run: Callable[..., TrialResult] = core.run_trial) -> list[Outcome]:
-    """Each trial in turn, its result or its error."""
+    """Each trial in turn, its result or its error; they share one workspace (``core.workspace``:
+    a trial's weights reused by the next of the same shape)."""
     out = []
+    workspace = Workspace()
     for c in trials:
         start = time.perf_counter()
         try:
-            result: TrialResult | None = run(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points)
+            result: TrialResult | None = run(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points,
+                                             workspace=workspace)
             error = None
         except Exception as e:  # noqa: BLE001 - the trial's own failure is its outcome
             result, error = None, f"{type(e).__name__}: {e}"

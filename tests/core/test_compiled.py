@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PER_STEP = {
     "core.tiles": ["tile_cells", "changed_positions"],
     "core.traces": ["add_pending", "refresh_overlaps", "move_to", "moved_committed_values", "step_group",
-                    "commit_group", "committed_values"],
+                    "commit_group", "committed_values", "mark_moves"],
     "core.agents": ["open_uniform", "softmax", "choose_softmax_type"],
     "core.envs.cartpole": ["cartpole_step", "cartpole_reset"],
     "core.envs.mountaincar": ["mountaincar_step", "mountaincar_reset"],
