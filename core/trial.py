@@ -48,8 +48,6 @@ class Learners(NamedTuple):
     critics: Group
     actors: Group
     tables: Tables  # their weights, and the rows a trial writes
-    critic_init: np.ndarray  # each critic's initial weight
-    actor_init: np.ndarray  # each actor's
 
 
 def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder,
@@ -77,7 +75,7 @@ def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder,
     ring = history.ring_idx.shape[0]
     critics = make_group(tables.critic_w, np.array(critic_cw), r["lambda_w"], thr, ring)
     actors = make_group(tables.actor_w, np.array(actor_cw), r["lambda_theta"], thr, ring)
-    return Learners(history, critics, actors, tables, critic_init, actor_init)
+    return Learners(history, critics, actors, tables)
 
 
 def agent_settings(algorithm: str, r: Mapping[str, Any]) -> Agent:
@@ -140,7 +138,7 @@ def run_trial_recorded(
     finally:
         seconds, cpu = time.perf_counter() - start, time.thread_time() - cpu
         if workspace is not None:
-            workspace.give_back(learners.tables, learners.critic_init, learners.actor_init)
+            workspace.give_back(learners.tables)
     return TrialResult(float(total), int(events), curve, steps, seconds, cpu), actions
 
 

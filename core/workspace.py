@@ -23,6 +23,8 @@ KEPT = 2  # table sets kept (of different shapes or initial weights), the last u
 class Tables(NamedTuple):
     critic_w: np.ndarray
     actor_w: np.ndarray
+    critic_init: np.ndarray  # each critic's initial weight, on every row
+    actor_init: np.ndarray  # each actor's
     written: Written
 
 
@@ -30,7 +32,7 @@ def fresh_tables(n_features: int, critic_init: np.ndarray, actor_init: np.ndarra
     """New tables at the initial weights, nothing written; with ``marks``, the rows a trial
     writes are marked (for a workspace to reset them)."""
     return Tables(initial_weights(n_features, critic_init), initial_weights(n_features, actor_init),
-                  no_rows_written(n_features if marks else 0))
+                  critic_init, actor_init, no_rows_written(n_features if marks else 0))
 
 
 def worth_reusing(steps: int, n_active: int, n_features: int) -> bool:
@@ -53,12 +55,12 @@ class Workspace:
         kept = self._idle.pop(_key(n_features, critic_init, actor_init), None)
         return kept if kept is not None else fresh_tables(n_features, critic_init, actor_init, marks=True)
 
-    def give_back(self, tables: Tables, critic_init: np.ndarray, actor_init: np.ndarray) -> None:
+    def give_back(self, tables: Tables) -> None:
         """Reset the rows a trial wrote and keep the tables for the next trial of their shape."""
-        reset_rows(tables.critic_w, tables.written, critic_init)
-        reset_rows(tables.actor_w, tables.written, actor_init)
+        reset_rows(tables.critic_w, tables.written, tables.critic_init)
+        reset_rows(tables.actor_w, tables.written, tables.actor_init)
         forget_rows(tables.written)
-        key = _key(tables.critic_w.shape[0], critic_init, actor_init)
+        key = _key(tables.critic_w.shape[0], tables.critic_init, tables.actor_init)
         self._idle.pop(key, None)
         self._idle[key] = tables
         while len(self._idle) > KEPT:

@@ -65,10 +65,11 @@ class Watching(Workspace):
         super().__init__()
         self.seen: list[tuple[np.ndarray, np.ndarray]] = []
 
-    def give_back(self, tables, critic_init, actor_init) -> None:
-        changed = (tables.critic_w != critic_init).any(axis=1) | (tables.actor_w != actor_init).any(axis=1)
+    def give_back(self, tables) -> None:
+        changed = ((tables.critic_w != tables.critic_init).any(axis=1)
+                   | (tables.actor_w != tables.actor_init).any(axis=1))
         self.seen.append((changed, tables.written.marked.copy()))
-        super().give_back(tables, critic_init, actor_init)
+        super().give_back(tables)
 
 
 def test_the_marks_cover_every_row_a_trial_writes(lent_to_every_trial):
