@@ -199,8 +199,9 @@ def _mc_trace(m: Measured) -> list[str]:
             f"configurations at no goal, {m.sharing(rest, 'lambda_w')} of the other {len(rest)} with the same λ_w; "
             f"by λ_w, whatever λ_θ: 0 reaches {by[0]} goals, 0.75 {by[0.75]}, 0.9375 {by[0.9375]}",
             _against([("configurations at zero", len(zero), 2), ("pairs not significant", len(ns), 5),
-                      ("of them between two at zero", len(among), 1),
-                      ("the others", len(rest), 4), ("of those with the same λ_w", m.sharing(rest, "lambda_w"), 4)])]
+                      ("pairs not significant between two at zero", len(among), 1),
+                      ("other pairs not significant", len(rest), 4),
+                      ("other pairs not significant with the same λ_w", m.sharing(rest, "lambda_w"), 4)])]
 
 
 def _mc_truncated(m: Measured) -> list[str]:
