@@ -193,15 +193,16 @@ def _mc_trace(m: Measured) -> list[str]:
     ns = same(m.pairs())
     among = [r for r in ns if r["a"] in zero and r["b"] in zero]
     rest = [r for r in ns if r not in among]
+    alike = m.sharing(rest, "lambda_w")
     by = {lam: span(m.means(lambda_w=lam), 1) for lam in (0, 0.75, 0.9375)}
     return [mountaincar.TRACE,
             f"{len(ns)} of {len(m.pairs())} not significant, {len(among)} of them between two of the {len(zero)} "
-            f"configurations at no goal, {m.sharing(rest, 'lambda_w')} of the other {len(rest)} with the same λ_w; "
+            f"configurations at no goal, {alike} of the other {len(rest)} with the same λ_w; "
             f"by λ_w, whatever λ_θ: 0 reaches {by[0]} goals, 0.75 {by[0.75]}, 0.9375 {by[0.9375]}",
             _against([("configurations at zero", len(zero), 2), ("pairs not significant", len(ns), 5),
                       ("pairs not significant between two at zero", len(among), 1),
                       ("other pairs not significant", len(rest), 4),
-                      ("other pairs not significant with the same λ_w", m.sharing(rest, "lambda_w"), 4)])]
+                      ("other pairs not significant with the same λ_w", alike, 4)])]
 
 
 def _mc_truncated(m: Measured) -> list[str]:
