@@ -8,7 +8,7 @@ trial's cost grows with the tiles that change per step, i.e. with what the agent
 the default parameters would underestimate it). The priors are set from that measurement:
 ``--calibrate`` prints them, per environment and algorithm, over every sampled configuration.
 
-    .venv/bin/python bench/bench_core.py [--quick] [--estimate-only] [--calibrate]
+    .venv/bin/python bench/bench_core.py [--quick] [--estimate-only] [--calibrate] [--specs specs/next]
 
 Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
 """
@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
-from core.costs import CostModel  # noqa: E402
+from core.costs import PROBE, PROBE_SECONDS, CostModel, probe_seconds  # noqa: E402
 from service.store.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
@@ -75,10 +75,11 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="fewer and shorter runs")
     parser.add_argument("--estimate-only", action="store_true", help="only the estimate of the thesis' sweeps")
     parser.add_argument("--calibrate", action="store_true", help="print the priors the sampled trials measure")
+    parser.add_argument("--specs", type=Path, default=SPECS, help=f"the sweeps to estimate (default {SPECS})")
     args = parser.parse_args()
     if not args.estimate_only:
         speeds(args)
-    estimate(3 if args.quick else 5, args.calibrate)
+    estimate(args.specs, 3 if args.quick else 5, args.calibrate)
 
 
 def speeds(args: argparse.Namespace) -> None:
@@ -114,22 +115,25 @@ def speeds(args: argparse.Namespace) -> None:
     print()
 
 
-def estimate(per_sweep: int, calibrate: bool) -> None:
-    """The thesis' sweeps: the priors' estimate (what a submit prints on an empty database) beside
-    full-length trials of ``per_sweep`` of each sweep's configurations (a fixed choice, seed 0)."""
+def estimate(specs: Path, per_sweep: int, calibrate: bool) -> None:
+    """The sweeps of ``specs`` (the thesis'): the priors' estimate (what a submit prints on an empty
+    database, and scaled by this machine's probe, what mlsweep reproduce prints) beside full-length
+    trials of ``per_sweep`` of each sweep's configurations (a fixed choice, seed 0)."""
     cpus = os.cpu_count() or 1
-    priors = CostModel()
-    for path in SPECS.glob("*.json"):  # compiled (or loaded from the cache) before anything is timed
+    for path in specs.glob("*.json"):  # compiled (or loaded from the cache) before anything is timed
         spec = SweepSpec.model_validate_json(path.read_text())
         core.run_trial(spec.env, spec.algorithm, {}, 10, 0, 1)
-    print(f"estimated work of the sweeps of design §7 (specs/thesis): the priors (as mlsweep submit), and {per_sweep}"
+    probes = [probe_seconds()]
+    priors, scaled = CostModel(), CostModel(prior_scale=probes[0] / PROBE_SECONDS)
+    print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled by"
+          f" this machine's probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep}"
           " of each sweep's configurations run at full length")
-    print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'s/trial':>8s}"
-          f" {'core-hours':>11s}")
-    total = total_prior = 0.0
+    print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'scaled h':>9s}"
+          f" {'s/trial':>8s} {'core-hours':>11s}")
+    total = total_prior = total_scaled = 0.0
     seen: set[str] = set()
     measured: dict[tuple[str, str], list[float]] = {}  # seconds, steps
-    for path in sorted(SPECS.glob("*.json")):
+    for path in sorted(specs.glob("*.json")):
         spec = SweepSpec.model_validate_json(path.read_text())
         configs, seeds = expand(spec, max_trials=10**9)
         chosen = random.Random(path.stem).sample(configs, min(per_sweep, len(configs)))
@@ -141,16 +145,23 @@ def estimate(per_sweep: int, calibrate: bool) -> None:
         trials = sum(c.hash not in seen for c in configs) * len(seeds)  # a shared configuration runs once
         seen.update(c.hash for c in configs)
         prior = trials * priors.estimate(spec.env, spec.algorithm, spec.steps)
+        prior_here = trials * scaled.estimate(spec.env, spec.algorithm, spec.steps)
         total += seconds * trials
         total_prior += prior
+        total_scaled += prior_here
         print(f"{path.stem:24s} {spec.algorithm:10s} {trials:7d} {trials * spec.steps:15,d} {prior / 3600:8.2f}"
-              f" {seconds:8.2f} {seconds * trials / 3600:11.2f}")
-    print(f"all sweeps: priors {total_prior / 3600:.2f} core-hours ({total_prior / 3600 / cpus:.2f} h on {cpus} CPUs);"
-          f" sampled {total / 3600:.2f} core-hours ({total / 3600 / cpus:.2f} h on {cpus} CPUs; goal: 40 min)")
+              f" {prior_here / 3600:9.2f} {seconds:8.2f} {seconds * trials / 3600:11.2f}")
+    probes.append(probe_seconds())
+    print(f"all sweeps: priors {total_prior / 3600:.2f} core-hours, scaled {total_scaled / 3600:.2f}"
+          f" ({total_scaled / 3600 / cpus:.2f} h on {cpus} CPUs); sampled {total / 3600:.2f} core-hours"
+          f" ({total / 3600 / cpus:.2f} h on {cpus} CPUs; goal: 40 min)")
+    print(f"the probe ({PROBE[0]} {PROBE[1]}, {PROBE[3]:,} steps) before and after: "
+          + ", ".join(f"{p:.4f} s" for p in probes) + f" (core.costs.PROBE_SECONDS: {PROBE_SECONDS})")
     if calibrate:
-        print("per-step costs the sampled trials measured (core.costs.PRIOR_PER_STEP):")
+        print("per-step costs the sampled trials measured (core.costs.PRIOR_PER_STEP), and the probe between them:")
         for (env, algorithm), (seconds, steps) in sorted(measured.items()):
             print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.2e},")
+        print(f"  PROBE_SECONDS = {statistics.mean(probes):.4f}")
 
 
 if __name__ == "__main__":

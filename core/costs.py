@@ -7,24 +7,42 @@ agent learns, which no table knows in advance: so both are learnt from the trial
 finish (an exponentially weighted mean, quick to follow a sweep whose agents speed up or
 slow down), starting from what the database's finished trials measured (``from_observed``) or, on an
 empty one, from priors measured on the thesis' own configurations on a 2-core machine of ours.
+
+Priors hold for the machine they were measured on: this code's trials ran 1.5 times as long on
+one 2-core VM as on another (an AMD EPYC against an Intel Xeon).  So priors are scaled, by what
+a database's trials measured against them, or by a probe: a short fixed trial, timed here and on
+the priors' machine (``probe_scale``) -- for the estimate of trials that run on this machine.
 """
 
+import statistics
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import cache
 
 # seconds per step where nothing of the kind has finished yet: cart pole and mountain car as
 # `bench/bench_core.py --estimate-only --calibrate` measured them over 5 full-length trials of
-# each thesis sweep's own configurations (2-core VM, 2026-12-16; mountain car the mean of two
-# runs); pendulum and acrobot are earlier rough figures, not yet calibrated on their sweeps
-PRIOR_PER_STEP = {("cartpole", "ac"): 1.6e-6, ("cartpole", "catv"): 3.5e-6, ("cartpole", "double_ac"): 4.6e-6,
-                  ("mountaincar", "ac"): 1.4e-6, ("mountaincar", "catv"): 1.8e-6, ("mountaincar", "double_ac"): 2.2e-6,
-                  ("pendulum", "ac"): 3e-6, ("pendulum", "catv"): 4e-6, ("pendulum", "double_ac"): 6e-6,
-                  ("acrobot", "ac"): 6e-6, ("acrobot", "catv"): 8e-6, ("acrobot", "double_ac"): 12e-6,
-                  # the thesis code's agents, one run of each at its defaults (2026-12-16): dense loops
-                  ("cartpole", "thesis_ac"): 30e-6, ("cartpole", "thesis_catv"): 93e-6,
-                  ("cartpole", "thesis_double_ac"): 800e-6, ("mountaincar", "thesis_ac"): 15e-6,
-                  ("mountaincar", "thesis_catv"): 39e-6, ("mountaincar", "thesis_double_ac"): 129e-6}
+# each thesis sweep's own configurations (2-core AMD EPYC VM, 2026-12-23, the mean of three runs);
+# pendulum and acrobot from one run over specs/next (`--specs specs/next`), times the ratio of
+# PROBE_SECONDS to that run's probe (1.13: the machine ran faster then)
+PRIOR_PER_STEP = {("cartpole", "ac"): 2.47e-6, ("cartpole", "catv"): 3.39e-6, ("cartpole", "double_ac"): 4.64e-6,
+                  ("mountaincar", "ac"): 2.15e-6, ("mountaincar", "catv"): 2.59e-6,
+                  ("mountaincar", "double_ac"): 2.77e-6,
+                  ("pendulum", "ac"): 2.43e-6, ("pendulum", "catv"): 4.56e-6, ("pendulum", "double_ac"): 4.82e-6,
+                  ("acrobot", "ac"): 7.62e-6, ("acrobot", "catv"): 8.57e-6, ("acrobot", "double_ac"): 13.7e-6,
+                  # the thesis code's agents (dense loops): the CPU time of the 4,039 trials of
+                  # docs/results/thesis-code that kept it (the same VM); thesis_ac on cart pole and
+                  # thesis_double_ac on mountain car, none of which kept it, one run at their defaults
+                  ("cartpole", "thesis_ac"): 30e-6, ("cartpole", "thesis_catv"): 117e-6,
+                  ("cartpole", "thesis_double_ac"): 662e-6, ("mountaincar", "thesis_ac"): 10.8e-6,
+                  ("mountaincar", "thesis_catv"): 24.9e-6, ("mountaincar", "thesis_double_ac"): 129e-6}
 UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
+# the probe: mountain car's CATV at the thesis' settings (the cost of most of the thesis' work),
+# its CPU time on the priors' machine measured in the same runs as they were (the median of the
+# runs' probes before and after their trials: 0.114 to 0.185 s on one machine within an hour)
+PROBE = ("mountaincar", "catv", {"alpha_w": 0.01, "alpha_theta": 0.0001, "lambda_w": 0.9375, "lambda_theta": 0.0,
+                                 "epsilon": 0.1, "alpha_r": 0.0005}, 50_000)
+PROBE_REPEATS = 5
+PROBE_SECONDS = 0.1235
 PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (about 0.5 ms on cart pole, rounded up)
 WEIGHT = 0.2  # of the newest trial in the running means
 
@@ -33,15 +51,27 @@ WEIGHT = 0.2  # of the newest trial in the running means
 class CostModel:
     per_step: dict[tuple[str, str], float] = field(default_factory=dict)
     setup: float = PRIOR_SETUP
+    prior_scale: float = 1.0  # this machine's time for a step over the priors' machine's
 
     @classmethod
-    def from_observed(cls, observed: Mapping[tuple[str, str], tuple[float, int]]) -> "CostModel":
-        """A model that starts from measured (seconds, steps) per environment and algorithm."""
-        return cls(per_step={k: seconds / steps for k, (seconds, steps) in observed.items() if steps > 0})
+    def from_observed(cls, observed: Mapping[tuple[str, str], tuple[float, int]],
+                      prior_scale: float | None = None) -> "CostModel":
+        """A model that starts from measured (seconds, steps) per environment and algorithm; the
+        priors of the others scaled by ``prior_scale`` or, without one, as the measured kinds
+        that have priors ran against theirs."""
+        per_step = {k: seconds / steps for k, (seconds, steps) in observed.items() if steps > 0}
+        if prior_scale is None:
+            known = [(seconds, steps * PRIOR_PER_STEP[k]) for k, (seconds, steps) in observed.items()
+                     if k in PRIOR_PER_STEP and steps > 0]
+            expected = sum(e for _, e in known)
+            prior_scale = sum(s for s, _ in known) / expected if expected > 0 else 1.0
+        return cls(per_step=per_step, prior_scale=prior_scale)
 
     def estimate(self, env: str, algorithm: str, steps: int) -> float:
         """Seconds the trial is expected to take in a task."""
-        rate = self.per_step.get((env, algorithm), PRIOR_PER_STEP.get((env, algorithm), UNKNOWN_PER_STEP))
+        key = (env, algorithm)
+        rate = self.per_step[key] if key in self.per_step else \
+            self.prior_scale * PRIOR_PER_STEP.get(key, UNKNOWN_PER_STEP)
         return self.setup + steps * rate
 
     def observe(self, env: str, algorithm: str, steps: int, kernel_seconds: float, setup_seconds: float) -> None:
@@ -56,3 +86,22 @@ class CostModel:
 def work(model: CostModel, trials: Iterable[tuple[str, str, int, int]]) -> float:
     """Seconds of work of (env, algorithm, steps, how many trials) groups, on one CPU."""
     return sum(n * model.estimate(env, algorithm, steps) for env, algorithm, steps, n in trials)
+
+
+def probe_seconds() -> float:
+    """CPU time of the probe trial here, the median of a few runs (its first run compiles it)."""
+    from core.trial import run_trial  # the trials' code, only where a probe is wanted
+
+    env, algorithm, params, steps = PROBE
+    run_trial(env, algorithm, params, 10, 0, 1)
+    times = []
+    for seed in range(PROBE_REPEATS):
+        result = run_trial(env, algorithm, params, steps, seed, 1)
+        times.append(result.cpu_seconds if result.cpu_seconds is not None else result.seconds)
+    return statistics.median(times)
+
+
+@cache
+def probe_scale() -> float:
+    """How much longer than on the priors' machine a step takes here (once a process: ~0.5 s)."""
+    return probe_seconds() / PROBE_SECONDS

@@ -3,7 +3,8 @@ answers the HTTP API gives (`mlsweep reproduce` without `--url`: no HTTP inside 
 
 ``LocalService`` has the methods of ``service.client.Client`` that the command line uses, so
 either serves the same code; its dispatcher runs in a thread of this process, on an embedded
-Ray, while it is open.
+Ray, while it is open.  Its trials run on this machine, so its estimates scale the priors by
+this machine's speed (``core.costs.probe_scale``).
 """
 
 import json
@@ -17,6 +18,7 @@ from typing import Any
 import numpy as np
 from sqlalchemy import select
 
+from core.costs import probe_scale
 from service.analysis.report import SweepData, fetch
 from service.settings import Settings
 from service.store import costs, pages, queue, results
@@ -37,9 +39,10 @@ class LocalService:
         parsed = SweepSpec(**spec)
         configs, seeds = expand(parsed, max_trials=self.settings.max_trials)
         with self.store.write() as session:
-            sweep = queue.enqueue_sweep(session=session, name=parsed.name, spec=parsed.model_dump(mode="json"),
-                                        configs=configs, seeds=seeds)
-            created = costs.submitted(session, sweep.id, len(configs), len(configs) * len(seeds))
+            sweep_id = queue.enqueue_sweep(session=session, name=parsed.name, spec=parsed.model_dump(mode="json"),
+                                           configs=configs, seeds=seeds).id
+        with self.store.read() as session:  # outside the write: a probe would hold it up to a second
+            created = costs.submitted(session, sweep_id, len(configs), len(configs) * len(seeds), probe_scale)
         if self.after_submit:
             self.after_submit()
         return created
@@ -50,7 +53,7 @@ class LocalService:
 
     def work(self, sweep_ids: list[int]) -> dict[str, Any]:
         with self.store.read() as session:
-            e = costs.estimate(session, sweep_ids)
+            e = costs.estimate(session, sweep_ids, probe_scale)
         return {"sweeps": sweep_ids, "to_run": e.trials, "estimated_seconds": e.seconds}
 
     def results(self, sweep_id: int) -> list[dict[str, Any]]:

@@ -3,7 +3,7 @@ step that the database's newest finished trials of each environment and algorith
 (``core.costs`` priors where none has finished). The dispatcher starts its model from the same
 measurements, so the estimate a submit prints and the one batching uses are one."""
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,19 +38,25 @@ def model(session: Session) -> CostModel:
     return CostModel.from_observed(observed(session))
 
 
-def estimate(session: Session, sweep_ids: Sequence[int]) -> Estimate:
+def estimate(session: Session, sweep_ids: Sequence[int], probe: Callable[[], float] | None = None) -> Estimate:
     """The work of the sweeps' trials that are not done, each trial once however many of the sweeps
-    hold it (a trial another sweep finished costs nothing)."""
+    hold it (a trial another sweep finished costs nothing).  Kinds of trial that no finished trial
+    measured cost their priors, scaled by ``probe()`` where it is given (``core.costs.probe_scale``:
+    the trials run on this machine), else as the measured kinds ran against theirs."""
     left = (select(Trial.id, Trial.config_id).join(SweepTrial, SweepTrial.trial_id == Trial.id)
             .where(SweepTrial.sweep_id.in_(sweep_ids), Trial.status != TrialStatus.done).distinct().subquery())
     groups = session.execute(select(Config.env, Config.algorithm, Config.steps, func.count())
                              .join(left, left.c.config_id == Config.id)
                              .group_by(Config.env, Config.algorithm, Config.steps)).tuples().all()
-    return Estimate(sum(n for *_, n in groups), work(model(session), groups))
+    measured = observed(session)
+    unmeasured = any((env, algorithm) not in measured for env, algorithm, *_ in groups)
+    scale = probe() if probe is not None and unmeasured else None
+    return Estimate(sum(n for *_, n in groups), work(CostModel.from_observed(measured, scale), groups))
 
 
-def submitted(session: Session, sweep_id: int, n_configs: int, n_trials: int) -> dict[str, Any]:
+def submitted(session: Session, sweep_id: int, n_configs: int, n_trials: int,
+              probe: Callable[[], float] | None = None) -> dict[str, Any]:
     """What a submit answers: the sweep's size, and the trials and work it has left."""
-    left = estimate(session, [sweep_id])
+    left = estimate(session, [sweep_id], probe)
     return {"id": sweep_id, "n_configs": n_configs, "n_trials": n_trials, "to_run": left.trials,
             "estimated_seconds": left.seconds}

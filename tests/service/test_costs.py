@@ -2,6 +2,8 @@
 done at the cost per step that the database's finished trials measured (priors on an empty
 database), each trial counted once however many sweeps hold it."""
 
+import statistics
+
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
@@ -79,3 +81,53 @@ def test_work_of_an_unknown_sweep_or_bad_ids_is_a_clear_error(client):
     assert missing.status_code == 404 and "999" in missing.json()["detail"]
     bad = client.get("/work", params={"sweeps": "1,x"})
     assert bad.status_code == 422 and bad.json()["errors"][0]["loc"] == ["query", "sweeps"]
+
+
+def test_priors_of_kinds_not_yet_measured_scale_as_the_measured_ran(client):
+    """On a machine twice as slow as the priors', a mountain car sweep's trials measure twice their
+    prior: a cart pole sweep (no trial of it finished) is then estimated at twice its prior too."""
+    client.post("/sweeps", json=SPEC)
+    assert finish(client, seconds=2 * 1000 * PRIOR_PER_STEP[("mountaincar", "catv")]) == 6
+    other = client.post("/sweeps", json={**SPEC, "env": "cartpole"}).json()
+    assert other["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 2 * 1000 * PRIOR_PER_STEP[
+        ("cartpole", "catv")]))
+
+
+def test_a_local_estimate_scales_the_priors_by_this_machines_probe(tmp_path, monkeypatch):
+    """`mlsweep reproduce` runs its trials here: on an empty database its estimate is the priors
+    times the probe's time here over its time on the priors' machine -- and the probe runs only
+    while some kind of trial has no measurement."""
+    from service.cli.local import LocalService
+    from service.store.engine import Store
+    from service.store.migrate import upgrade
+
+    probes = []
+    monkeypatch.setattr("service.cli.local.probe_scale", lambda: probes.append(1) or 1.5)
+    db = f"sqlite:///{tmp_path / 'probe.db'}"
+    upgrade(db)
+    store = Store.open(db, pool_size=2)
+    try:
+        service = LocalService(store, Settings(db=db))
+        created = service.submit(SPEC)
+        assert created["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1.5 * 1000 * PRIOR_PER_STEP[
+            ("mountaincar", "catv")]))
+        assert service.work([created["id"]])["estimated_seconds"] == created["estimated_seconds"]
+        assert len(probes) == 2
+        with session_scope(store.writes) as s:  # every trial of the kind measured: no probe
+            claimed = queue.claim_pending_trials(session=s, worker="w", limit=3, lease_seconds=60)
+            queue.record_results(session=s, results=[
+                (c.trial_id, TrialResult(-1.0, 0, np.zeros(2), c.steps, 0.5, 0.25), None) for c in claimed])
+        assert service.work([created["id"]])["estimated_seconds"] == pytest.approx(3 * (PRIOR_SETUP + 0.25))
+        assert len(probes) == 2
+    finally:
+        store.close()
+
+
+def test_the_probe_is_the_cpu_time_of_its_trial_here():
+    from core.costs import PROBE, PROBE_SECONDS, probe_scale, probe_seconds
+    from core.trial import run_trial
+
+    env, algorithm, params, steps = PROBE
+    direct = statistics.median(run_trial(env, algorithm, params, steps, seed, 1).cpu_seconds for seed in range(5))
+    assert probe_seconds() == pytest.approx(direct, rel=0.5)  # the same trial (a noisy machine: within half)
+    assert probe_scale() == pytest.approx(probe_seconds() / PROBE_SECONDS, rel=0.5)
