@@ -21,7 +21,7 @@ RESTART_SECONDS = 2.0
 STOP_SECONDS = 30.0
 
 
-def _die_with_parent() -> None:  # runs in the child between fork and exec (Linux)
+def die_with_parent() -> None:  # runs in the child between fork and exec (Linux)
     ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
 
 
@@ -38,7 +38,7 @@ class DispatcherProcess:
     def _spawn(self) -> None:
         # a process group of its own, with the Ray processes it starts: when it ends, whatever
         # of them is left (a stop that came while Ray was starting) goes with the group
-        self.proc = subprocess.Popen(self.command, env=self.env, preexec_fn=_die_with_parent,
+        self.proc = subprocess.Popen(self.command, env=self.env, preexec_fn=die_with_parent,
                                      start_new_session=True)
 
     def _sweep_group(self) -> None:

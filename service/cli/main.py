@@ -54,12 +54,27 @@ def dispatcher_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hoo
 
 
 def dispatcher_process_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hook, Hook]:
-    """(on_start, on_stop) that run the dispatcher as a child process of the service."""
+    """(on_start, on_stop) that run the dispatcher as a child process of the service; on an
+    embedded Ray its trials run on this machine, whose speed a probe measures for the estimates."""
     from worker.child import DispatcherProcess
+    from worker.probe import MachineProbe
 
     child = DispatcherProcess({"MLSWEEP_DB": settings.db, "MLSWEEP_LEASE_SECONDS": str(settings.lease_seconds)},
                               ray_address)
-    return (lambda app: child.start()), (lambda app: child.stop())
+    probes: list[MachineProbe] = []
+
+    def on_start(app: "FastAPI") -> None:
+        child.start()
+        if not (ray_address or os.environ.get("RAY_ADDRESS")):
+            probes.append(MachineProbe())
+            app.state.prior_scale = probes[0].scale
+
+    def on_stop(app: "FastAPI") -> None:
+        for probe in probes:
+            probe.stop()
+        child.stop()
+
+    return on_start, on_stop
 
 
 def cmd_serve(args: argparse.Namespace) -> int:

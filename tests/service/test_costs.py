@@ -131,3 +131,73 @@ def test_the_probe_is_the_cpu_time_of_its_trial_here():
     direct = statistics.median(run_trial(env, algorithm, params, steps, seed, 1).cpu_seconds for seed in range(5))
     assert probe_seconds() == pytest.approx(direct, rel=0.5)  # the same trial (a noisy machine: within half)
     assert probe_scale() == pytest.approx(probe_seconds() / PROBE_SECONDS, rel=0.5)
+
+
+def test_a_service_whose_trials_run_here_scales_the_priors_by_its_probe(client):
+    client.app.state.prior_scale = lambda: None  # not measured yet: the priors as they are
+    first = client.post("/sweeps", json=SPEC).json()
+    assert first["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1000 * PRIOR_PER_STEP[
+        ("mountaincar", "catv")]))
+    client.app.state.prior_scale = lambda: 2.0
+    again = client.post("/sweeps", json={**SPEC, "steps": 2000}).json()
+    assert again["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 2 * 2000 * PRIOR_PER_STEP[
+        ("mountaincar", "catv")]))
+    work = client.get("/work", params={"sweeps": str(first["id"])}).json()
+    assert work["estimated_seconds"] == pytest.approx(2 * first["estimated_seconds"] - 6 * PRIOR_SETUP)
+
+
+@pytest.mark.parametrize("ray_address", [None, "10.0.0.1:6379"])
+def test_serve_probes_this_machine_only_where_its_trials_run_here(monkeypatch, ray_address):
+    """`mlsweep serve`'s dispatcher on an embedded Ray runs the trials on this machine: a probe
+    is started beside it; on a cluster (an address, or RAY_ADDRESS) the machines are others."""
+    from types import SimpleNamespace
+
+    from service.cli.main import dispatcher_process_hooks
+
+    events = []
+
+    class Child:
+        def __init__(self, env, ray_address):  # noqa: ANN001 - DispatcherProcess's
+            pass
+
+        def start(self):  # noqa: ANN202
+            events.append("dispatcher")
+
+        def stop(self):  # noqa: ANN202
+            events.append("dispatcher stopped")
+
+    class Probe:
+        def __init__(self):
+            events.append("probe")
+
+        def scale(self) -> float:
+            return 1.25
+
+        def stop(self) -> None:
+            events.append("probe stopped")
+
+    monkeypatch.setattr("worker.child.DispatcherProcess", Child)
+    monkeypatch.setattr("worker.probe.MachineProbe", Probe)
+    monkeypatch.delenv("RAY_ADDRESS", raising=False)
+    on_start, on_stop = dispatcher_process_hooks(Settings(db="sqlite://"), ray_address)
+    app = SimpleNamespace(state=SimpleNamespace())
+    on_start(app)
+    on_stop(app)
+    if ray_address is None:
+        assert app.state.prior_scale() == 1.25
+        assert events == ["dispatcher", "probe", "probe stopped", "dispatcher stopped"]
+    else:
+        assert not hasattr(app.state, "prior_scale") and events == ["dispatcher", "dispatcher stopped"]
+
+
+def test_the_machine_probe_measures_in_a_child_what_probe_scale_does_here():
+    from core.costs import probe_scale
+    from tests.support import wait_until
+    from worker.probe import MachineProbe
+
+    probe = MachineProbe()
+    try:
+        wait_until("the probe's child has measured", lambda: probe.proc.poll() is not None, timeout=300)
+        assert probe.proc.returncode == 0 and probe.scale() == pytest.approx(probe_scale(), rel=0.5)
+    finally:
+        probe.stop()

@@ -2,7 +2,7 @@
 
 import csv
 import io
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Annotated, Any, Literal
 
 import anyio
@@ -62,6 +62,15 @@ def read_sweep(session: Session, sweep_id: int) -> SweepOut:
     return SweepOut(**pages.sweep_view(session, get_sweep(session, sweep_id)))
 
 
+def machine_speed(request: Request) -> Callable[[], float] | None:
+    """This machine's probe (``core.costs.probe_scale``) where the service's trials run here and it
+    has been measured (``mlsweep serve`` on an embedded Ray); else None: the database's trials
+    scale the priors."""
+    probe = getattr(request.app.state, "prior_scale", None)
+    scale = probe() if probe else None
+    return (lambda: scale) if scale else None
+
+
 @router.post("/sweeps", status_code=201, response_model=Created, dependencies=[WriteAuth],
              responses=error_responses(413, 415, 422))
 async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep) -> Created:
@@ -69,7 +78,7 @@ async def submit_sweep(spec: SweepSpec, request: Request, settings: SettingsDep)
     def submit(s: Session) -> dict[str, Any]:
         sweep = queue.enqueue_sweep(session=s, name=spec.name, spec=spec.model_dump(mode="json"), configs=configs,
                                     seeds=seeds)
-        return costs.submitted(s, sweep.id, len(configs), len(configs) * len(seeds))
+        return costs.submitted(s, sweep.id, len(configs), len(configs) * len(seeds), machine_speed(request))
 
     created = await writing(request, submit)
     if after_submit := getattr(request.app.state, "after_submit", None):  # a dispatcher in this process
@@ -85,7 +94,7 @@ async def work_left(request: Request, sweeps: SweepIds) -> Work:
     def left(session: Session) -> Work:
         for sweep_id in ids:
             get_sweep(session, sweep_id)  # a 404 names the first that does not exist
-        e = costs.estimate(session, ids)
+        e = costs.estimate(session, ids, machine_speed(request))
         return Work(sweeps=list(ids), to_run=e.trials, estimated_seconds=e.seconds)
 
     return await reading(request, left)

@@ -1,0 +1,41 @@
+"""This machine's speed against the machine the cost priors were measured on
+(``core.costs.probe_scale``), measured in a child process: the service's own process neither
+compiles the probe's trial nor waits for it, and its estimates use the figure once it is there.
+
+For a service whose dispatcher runs its trials on this machine (`mlsweep serve` on an embedded
+Ray); a cluster's machines are not this one, and there the database's trials scale the priors.
+"""
+
+import subprocess
+import sys
+import threading
+
+from worker.child import die_with_parent
+
+PROBE = "from core.costs import probe_scale; print(probe_scale())"
+
+
+class MachineProbe:
+    def __init__(self) -> None:
+        self.proc = subprocess.Popen([sys.executable, "-c", PROBE], stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL, text=True, preexec_fn=die_with_parent)
+        self._scale: float | None = None
+        self._read = False
+        self._lock = threading.Lock()  # requests ask from several threads
+
+    def scale(self) -> float | None:
+        """The probe's scale once the child has measured it; None before (or if it failed)."""
+        with self._lock:
+            if not self._read and self.proc.poll() is not None:
+                self._read = True
+                assert self.proc.stdout is not None
+                try:
+                    self._scale = float(self.proc.stdout.read()) if self.proc.returncode == 0 else None
+                except ValueError:  # nothing printed
+                    self._scale = None
+            return self._scale
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.proc.wait()
