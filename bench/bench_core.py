@@ -21,6 +21,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -79,7 +80,7 @@ def main() -> None:
     args = parser.parse_args()
     if not args.estimate_only:
         speeds(args)
-    estimate(args.specs, 3 if args.quick else 5, args.calibrate)
+    estimate(args.specs, 4 if args.quick else 6, args.calibrate)
 
 
 def speeds(args: argparse.Namespace) -> None:
@@ -115,53 +116,71 @@ def speeds(args: argparse.Namespace) -> None:
     print()
 
 
+def warm(kinds: list[tuple[str, str]]) -> None:
+    """A pool process's compiled code loaded before anything is timed."""
+    for env, algorithm in kinds:
+        core.run_trial(env, algorithm, {}, 10, 0, 1)
+
+
+def cpu_seconds(env: str, algorithm: str, params: dict, steps: int, curve_points: int) -> float:
+    r = core.run_trial(env, algorithm, params, steps, 0, curve_points)
+    return r.cpu_seconds if r.cpu_seconds is not None else r.seconds
+
+
 def estimate(specs: Path, per_sweep: int, calibrate: bool) -> None:
     """The sweeps of ``specs`` (the thesis'): the priors' estimate (what a submit prints on an empty
     database, and scaled by this machine's probe, what mlsweep reproduce prints) beside full-length
-    trials of ``per_sweep`` of each sweep's configurations (a fixed choice, seed 0)."""
+    trials of ``per_sweep`` of each sweep's configurations (a fixed choice, seed 0).  The sampled
+    trials run as a reproduction runs them, one a CPU at a time (two at once run slower than one
+    alone), and cost their CPU time, as the cost model learns it; the probe runs alone before
+    each sweep's sample, as mlsweep reproduce runs it before its trials."""
     cpus = os.cpu_count() or 1
-    for path in specs.glob("*.json"):  # compiled (or loaded from the cache) before anything is timed
-        spec = SweepSpec.model_validate_json(path.read_text())
-        core.run_trial(spec.env, spec.algorithm, {}, 10, 0, 1)
-    probes = [probe_seconds()]
-    priors, scaled = CostModel(), CostModel(prior_scale=probes[0] / PROBE_SECONDS)
-    print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled by"
-          f" this machine's probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep}"
-          " of each sweep's configurations run at full length")
-    print(f"{'sweep':24s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'scaled h':>9s}"
+    sweeps = [(path.stem, SweepSpec.model_validate_json(path.read_text())) for path in sorted(specs.glob("*.json"))]
+    kinds = sorted({(spec.env, spec.algorithm) for _, spec in sweeps})
+    warm(kinds)
+    rows, probes = [], []
+    measured: dict[tuple[str, str], list[float]] = {}  # seconds, steps
+    seen: set[str] = set()
+    with ProcessPoolExecutor(cpus, initializer=warm, initargs=(kinds,)) as pool:
+        list(pool.map(time.sleep, [0.5] * cpus))  # every process started and warm
+        for name, spec in sweeps:
+            probes.append(probe_seconds())
+            configs, seeds = expand(spec, max_trials=10**9)
+            chosen = random.Random(name).sample(configs, min(per_sweep, len(configs)))
+            seconds = statistics.mean(pool.map(cpu_seconds, *zip(*[(c.env, c.algorithm, c.params, c.steps,
+                                                                     c.curve_points) for c in chosen], strict=True)))
+            tally = measured.setdefault((spec.env, spec.algorithm), [0.0, 0])
+            tally[0] += seconds * len(chosen)
+            tally[1] += spec.steps * len(chosen)
+            trials = sum(c.hash not in seen for c in configs) * len(seeds)  # a shared configuration runs once
+            seen.update(c.hash for c in configs)
+            rows.append((name, spec, trials, seconds))
+    probes.append(probe_seconds())
+    priors, scaled = CostModel(), CostModel(prior_scale=statistics.median(probes) / PROBE_SECONDS)
+    print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled by this machine's"
+          f" probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep} of each sweep's configurations"
+          f" run at full length, {cpus} at a time (CPU seconds)")
+    print(f"{'sweep':26s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'scaled h':>9s}"
           f" {'s/trial':>8s} {'core-hours':>11s}")
     total = total_prior = total_scaled = 0.0
-    seen: set[str] = set()
-    measured: dict[tuple[str, str], list[float]] = {}  # seconds, steps
-    for path in sorted(specs.glob("*.json")):
-        spec = SweepSpec.model_validate_json(path.read_text())
-        configs, seeds = expand(spec, max_trials=10**9)
-        chosen = random.Random(path.stem).sample(configs, min(per_sweep, len(configs)))
-        seconds = statistics.mean(core.run_trial(c.env, c.algorithm, c.params, c.steps, 0, c.curve_points).seconds
-                                  for c in chosen)
-        tally = measured.setdefault((spec.env, spec.algorithm), [0.0, 0])
-        tally[0] += seconds * len(chosen)
-        tally[1] += spec.steps * len(chosen)
-        trials = sum(c.hash not in seen for c in configs) * len(seeds)  # a shared configuration runs once
-        seen.update(c.hash for c in configs)
+    for name, spec, trials, seconds in rows:
         prior = trials * priors.estimate(spec.env, spec.algorithm, spec.steps)
         prior_here = trials * scaled.estimate(spec.env, spec.algorithm, spec.steps)
         total += seconds * trials
         total_prior += prior
         total_scaled += prior_here
-        print(f"{path.stem:24s} {spec.algorithm:10s} {trials:7d} {trials * spec.steps:15,d} {prior / 3600:8.2f}"
+        print(f"{name:26s} {spec.algorithm:10s} {trials:7d} {trials * spec.steps:15,d} {prior / 3600:8.2f}"
               f" {prior_here / 3600:9.2f} {seconds:8.2f} {seconds * trials / 3600:11.2f}")
-    probes.append(probe_seconds())
     print(f"all sweeps: priors {total_prior / 3600:.2f} core-hours, scaled {total_scaled / 3600:.2f}"
           f" ({total_scaled / 3600 / cpus:.2f} h on {cpus} CPUs); sampled {total / 3600:.2f} core-hours"
           f" ({total / 3600 / cpus:.2f} h on {cpus} CPUs; goal: 40 min)")
-    print(f"the probe ({PROBE[0]} {PROBE[1]}, {PROBE[3]:,} steps) before and after: "
-          + ", ".join(f"{p:.4f} s" for p in probes) + f" (core.costs.PROBE_SECONDS: {PROBE_SECONDS})")
+    print(f"the probe ({PROBE[0]} {PROBE[1]}, {PROBE[3]:,} steps), before each sweep and after the last: "
+          + ", ".join(f"{p:.4f}" for p in probes) + f" s (core.costs.PROBE_SECONDS: {PROBE_SECONDS})")
     if calibrate:
-        print("per-step costs the sampled trials measured (core.costs.PRIOR_PER_STEP), and the probe between them:")
+        print("per-step costs the sampled trials measured (core.costs.PRIOR_PER_STEP), and the probes' median:")
         for (env, algorithm), (seconds, steps) in sorted(measured.items()):
             print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.2e},")
-        print(f"  PROBE_SECONDS = {statistics.mean(probes):.4f}")
+        print(f"  PROBE_SECONDS = {statistics.median(probes):.4f}")
 
 
 if __name__ == "__main__":
