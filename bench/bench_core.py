@@ -9,6 +9,7 @@ the default parameters would underestimate it). The priors are set from that mea
 ``--calibrate`` prints them, per environment and algorithm, over every sampled configuration.
 
     .venv/bin/python bench/bench_core.py [--quick] [--estimate-only] [--calibrate] [--specs specs/next]
+    .venv/bin/python bench/bench_core.py --calibrate-from REPORT/mlsweep.db    # after mlsweep reproduce
 
 Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
 """
@@ -77,10 +78,14 @@ def main() -> None:
     parser.add_argument("--estimate-only", action="store_true", help="only the estimate of the thesis' sweeps")
     parser.add_argument("--calibrate", action="store_true", help="print the priors the sampled trials measure")
     parser.add_argument("--specs", type=Path, default=SPECS, help=f"the sweeps to estimate (default {SPECS})")
+    parser.add_argument("--calibrate-from", metavar="DB", help="print the priors a finished reproduction's database"
+                        " (its trials' CPU time) measured, and stop")
     args = parser.parse_args()
+    if args.calibrate_from:
+        return calibrate_from(args.calibrate_from)
     if not args.estimate_only:
         speeds(args)
-    estimate(args.specs, 4 if args.quick else 6, args.calibrate)
+    estimate(args.specs, 4 if args.quick else None, args.calibrate)
 
 
 def speeds(args: argparse.Namespace) -> None:
@@ -116,6 +121,23 @@ def speeds(args: argparse.Namespace) -> None:
     print()
 
 
+def calibrate_from(db: str) -> None:
+    """The cost per step of every trial a database holds, per environment and algorithm: the
+    priors as a full reproduction measured them (all its configurations and seeds, run as they run)."""
+    from service.store.costs import observed
+    from service.store.engine import Store
+
+    store = Store.open(db if "://" in db else f"sqlite:///{db}", pool_size=1)
+    try:
+        with store.read() as session:
+            measured = observed(session, recent=10**9)
+    finally:
+        store.close()
+    print(f"per-step costs of the trials of {db} (core.costs.PRIOR_PER_STEP):")
+    for (env, algorithm), (seconds, steps) in sorted(measured.items()):
+        print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.3g},")
+
+
 def warm(kinds: list[tuple[str, str]]) -> None:
     """A pool process's compiled code loaded before anything is timed."""
     for env, algorithm in kinds:
@@ -127,10 +149,11 @@ def cpu_seconds(env: str, algorithm: str, params: dict, steps: int, curve_points
     return r.cpu_seconds if r.cpu_seconds is not None else r.seconds
 
 
-def estimate(specs: Path, per_sweep: int, calibrate: bool) -> None:
+def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
     """The sweeps of ``specs`` (the thesis'): the priors' estimate (what a submit prints on an empty
     database, and scaled by this machine's probe, what mlsweep reproduce prints) beside full-length
-    trials of ``per_sweep`` of each sweep's configurations (a fixed choice, seed 0).  The sampled
+    trials of each sweep's configurations (seed 0; ``per_sweep`` of them, a fixed choice: a sample
+    of a grid misses by 10 % and more what its trials cost, which depends on their parameters).  The
     trials run as a reproduction runs them, one a CPU at a time (two at once run slower than one
     alone), and cost their CPU time, as the cost model learns it; the probe runs alone before
     each sweep's sample, as mlsweep reproduce runs it before its trials."""
@@ -146,7 +169,7 @@ def estimate(specs: Path, per_sweep: int, calibrate: bool) -> None:
         for name, spec in sweeps:
             probes.append(probe_seconds())
             configs, seeds = expand(spec, max_trials=10**9)
-            chosen = random.Random(name).sample(configs, min(per_sweep, len(configs)))
+            chosen = random.Random(name).sample(configs, min(per_sweep or len(configs), len(configs)))
             seconds = statistics.mean(pool.map(cpu_seconds, *zip(*[(c.env, c.algorithm, c.params, c.steps,
                                                                      c.curve_points) for c in chosen], strict=True)))
             tally = measured.setdefault((spec.env, spec.algorithm), [0.0, 0])
@@ -158,8 +181,8 @@ def estimate(specs: Path, per_sweep: int, calibrate: bool) -> None:
     probes.append(probe_seconds())
     priors, scaled = CostModel(), CostModel(prior_scale=statistics.median(probes) / PROBE_SECONDS)
     print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled by this machine's"
-          f" probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep} of each sweep's configurations"
-          f" run at full length, {cpus} at a time (CPU seconds)")
+          f" probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep or 'all'} of each sweep's"
+          f" configurations run at full length, {cpus} at a time (CPU seconds)")
     print(f"{'sweep':26s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'scaled h':>9s}"
           f" {'s/trial':>8s} {'core-hours':>11s}")
     total = total_prior = total_scaled = 0.0

@@ -19,16 +19,16 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
 
-# seconds per step where nothing of the kind has finished yet: cart pole and mountain car as
-# `bench/bench_core.py --estimate-only --calibrate` measured them over 5 full-length trials of
-# each thesis sweep's own configurations (2-core AMD EPYC VM, 2026-12-23, the mean of three runs);
-# pendulum and acrobot from one run over specs/next (`--specs specs/next`), times the ratio of
-# PROBE_SECONDS to that run's probe (1.13: the machine ran faster then)
-PRIOR_PER_STEP = {("cartpole", "ac"): 2.47e-6, ("cartpole", "catv"): 3.39e-6, ("cartpole", "double_ac"): 4.64e-6,
-                  ("mountaincar", "ac"): 2.15e-6, ("mountaincar", "catv"): 2.59e-6,
-                  ("mountaincar", "double_ac"): 2.77e-6,
-                  ("pendulum", "ac"): 2.43e-6, ("pendulum", "catv"): 4.56e-6, ("pendulum", "double_ac"): 4.82e-6,
-                  ("acrobot", "ac"): 7.62e-6, ("acrobot", "catv"): 8.57e-6, ("acrobot", "double_ac"): 13.7e-6,
+# seconds per step where nothing of the kind has finished yet: cart pole and mountain car as a
+# full reproduction of the thesis measured them (`bench/bench_core.py --calibrate-from` its
+# database: the CPU time of its 5,220 trials, 2-core AMD EPYC VM, 2026-12-23; `--calibrate`'s
+# seed-0 run of every configuration says 8 % less); pendulum and acrobot from `--calibrate
+# --specs specs/next` (5 configurations of each sweep, one at a time: rougher, likely low)
+PRIOR_PER_STEP = {("cartpole", "ac"): 2.56e-6, ("cartpole", "catv"): 3.64e-6, ("cartpole", "double_ac"): 6.45e-6,
+                  ("mountaincar", "ac"): 2.40e-6, ("mountaincar", "catv"): 2.66e-6,
+                  ("mountaincar", "double_ac"): 2.98e-6,
+                  ("pendulum", "ac"): 2.18e-6, ("pendulum", "catv"): 4.08e-6, ("pendulum", "double_ac"): 4.31e-6,
+                  ("acrobot", "ac"): 6.82e-6, ("acrobot", "catv"): 7.67e-6, ("acrobot", "double_ac"): 12.3e-6,
                   # the thesis code's agents (dense loops): the CPU time of the 4,039 trials of
                   # docs/results/thesis-code that kept it (the same VM); thesis_ac on cart pole and
                   # thesis_double_ac on mountain car, none of which kept it, one run at their defaults
@@ -37,12 +37,12 @@ PRIOR_PER_STEP = {("cartpole", "ac"): 2.47e-6, ("cartpole", "catv"): 3.39e-6, ("
                   ("mountaincar", "thesis_catv"): 24.9e-6, ("mountaincar", "thesis_double_ac"): 129e-6}
 UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
 # the probe: mountain car's CATV at the thesis' settings (the cost of most of the thesis' work),
-# its CPU time on the priors' machine measured in the same runs as they were (the median of the
-# runs' probes before and after their trials: 0.114 to 0.185 s on one machine within an hour)
+# and its CPU time alone on the priors' machine: the median of 30 probes around the
+# calibrations that day (most 0.103-0.124 s; now and then one of 0.15-0.20, whence the median)
 PROBE = ("mountaincar", "catv", {"alpha_w": 0.01, "alpha_theta": 0.0001, "lambda_w": 0.9375, "lambda_theta": 0.0,
                                  "epsilon": 0.1, "alpha_r": 0.0005}, 50_000)
 PROBE_REPEATS = 5
-PROBE_SECONDS = 0.1235
+PROBE_SECONDS = 0.1105
 PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (about 0.5 ms on cart pole, rounded up)
 WEIGHT = 0.2  # of the newest trial in the running means
 
