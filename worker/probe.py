@@ -35,6 +35,13 @@ class MachineProbe:
                     self._scale = None
             return self._scale
 
+    def wait(self, timeout: float) -> None:
+        """Until the child has measured, or ``timeout`` seconds."""
+        try:
+            self.proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            pass
+
     def stop(self) -> None:
         if self.proc.poll() is None:
             self.proc.kill()

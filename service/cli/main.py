@@ -7,6 +7,7 @@ import json
 import os
 import socket
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -53,6 +54,9 @@ def dispatcher_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hoo
     return on_start, lambda app: running.close()
 
 
+PROBE_FIRST_SECONDS = 10.0  # the longest a dispatcher on an embedded Ray waits for this machine's probe
+
+
 def dispatcher_process_hooks(settings: "Settings", ray_address: str | None) -> tuple[Hook, Hook]:
     """(on_start, on_stop) that run the dispatcher as a child process of the service; on an
     embedded Ray its trials run on this machine, whose speed a probe measures for the estimates."""
@@ -61,17 +65,31 @@ def dispatcher_process_hooks(settings: "Settings", ray_address: str | None) -> t
 
     child = DispatcherProcess({"MLSWEEP_DB": settings.db, "MLSWEEP_LEASE_SECONDS": str(settings.lease_seconds)},
                               ray_address)
+    starting: list[threading.Thread] = []
     probes: list[MachineProbe] = []
+    stopping = threading.Event()
+
+    def start_after_probe(probe: MachineProbe) -> None:
+        probe.wait(PROBE_FIRST_SECONDS)  # measured alone: Ray's start beside it would slow it twofold
+        if not stopping.is_set():
+            child.start()
+            stopping.wait()  # the child dies with the thread that started it (PR_SET_PDEATHSIG)
 
     def on_start(app: "FastAPI") -> None:
-        child.start()
-        if not (ray_address or os.environ.get("RAY_ADDRESS")):
-            probes.append(MachineProbe())
-            app.state.prior_scale = probes[0].scale
+        if ray_address or os.environ.get("RAY_ADDRESS"):
+            child.start()
+            return
+        probes.append(MachineProbe())
+        app.state.prior_scale = probes[0].scale
+        starting.append(threading.Thread(target=start_after_probe, args=(probes[0],), name="dispatcher-start"))
+        starting[0].start()
 
     def on_stop(app: "FastAPI") -> None:
+        stopping.set()
         for probe in probes:
             probe.stop()
+        for thread in starting:
+            thread.join()
         child.stop()
 
     return on_start, on_stop

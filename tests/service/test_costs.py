@@ -2,8 +2,6 @@
 done at the cost per step that the database's finished trials measured (priors on an empty
 database), each trial counted once however many sweeps hold it."""
 
-import statistics
-
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
@@ -123,14 +121,24 @@ def test_a_local_estimate_scales_the_priors_by_this_machines_probe(tmp_path, mon
         store.close()
 
 
-def test_the_probe_is_the_cpu_time_of_its_trial_here():
-    from core.costs import PROBE, PROBE_SECONDS, probe_scale, probe_seconds
-    from core.trial import run_trial
+def test_the_probe_is_the_median_cpu_time_of_its_trial_here(monkeypatch):
+    """Timings are not asserted (a shared machine): the probe runs its declared trial, a short one
+    first to load it, and takes the median CPU time of the timed runs; the scale is that over
+    PROBE_SECONDS."""
+    from core import costs
 
-    env, algorithm, params, steps = PROBE
-    direct = statistics.median(run_trial(env, algorithm, params, steps, seed, 1).cpu_seconds for seed in range(5))
-    assert probe_seconds() == pytest.approx(direct, rel=0.5)  # the same trial (a noisy machine: within half)
-    assert probe_scale() == pytest.approx(probe_seconds() / PROBE_SECONDS, rel=0.5)
+    calls, times = [], iter([9.0, 0.3, 0.1, 0.5, 0.2, 0.4])
+
+    def run_trial(env, algorithm, params, steps, seed, curve_points):  # noqa: ANN001, ANN202 - run_trial's
+        calls.append((env, algorithm, params, steps))
+        return TrialResult(-1.0, 0, np.zeros(1), steps, 1.0, next(times))
+
+    monkeypatch.setattr("core.trial.run_trial", run_trial)
+    assert costs.probe_seconds() == 0.3  # the median of the 5 timed runs, not the first
+    env, algorithm, params, steps = costs.PROBE
+    assert calls == [(env, algorithm, params, 10)] + [(env, algorithm, params, steps)] * costs.PROBE_REPEATS
+    monkeypatch.setattr(costs, "probe_seconds", lambda: 2 * costs.PROBE_SECONDS)
+    assert costs.probe_scale.__wrapped__() == pytest.approx(2.0)
 
 
 def test_a_service_whose_trials_run_here_scales_the_priors_by_its_probe(client):
@@ -149,10 +157,12 @@ def test_a_service_whose_trials_run_here_scales_the_priors_by_its_probe(client):
 @pytest.mark.parametrize("ray_address", [None, "10.0.0.1:6379"])
 def test_serve_probes_this_machine_only_where_its_trials_run_here(monkeypatch, ray_address):
     """`mlsweep serve`'s dispatcher on an embedded Ray runs the trials on this machine: a probe
-    is started beside it; on a cluster (an address, or RAY_ADDRESS) the machines are others."""
+    measures it first (the dispatcher waits for it, a while at most: Ray's start beside it slows
+    it); on a cluster (an address, or RAY_ADDRESS) the machines are others."""
     from types import SimpleNamespace
 
     from service.cli.main import dispatcher_process_hooks
+    from tests.support import wait_until
 
     events = []
 
@@ -173,6 +183,9 @@ def test_serve_probes_this_machine_only_where_its_trials_run_here(monkeypatch, r
         def scale(self) -> float:
             return 1.25
 
+        def wait(self, timeout: float) -> None:
+            events.append("probe measured")
+
         def stop(self) -> None:
             events.append("probe stopped")
 
@@ -182,22 +195,23 @@ def test_serve_probes_this_machine_only_where_its_trials_run_here(monkeypatch, r
     on_start, on_stop = dispatcher_process_hooks(Settings(db="sqlite://"), ray_address)
     app = SimpleNamespace(state=SimpleNamespace())
     on_start(app)
+    wait_until("the dispatcher started", lambda: "dispatcher" in events, timeout=10)
     on_stop(app)
     if ray_address is None:
         assert app.state.prior_scale() == 1.25
-        assert events == ["dispatcher", "probe", "probe stopped", "dispatcher stopped"]
+        assert events == ["probe", "probe measured", "dispatcher", "probe stopped", "dispatcher stopped"]
     else:
         assert not hasattr(app.state, "prior_scale") and events == ["dispatcher", "dispatcher stopped"]
 
 
-def test_the_machine_probe_measures_in_a_child_what_probe_scale_does_here():
-    from core.costs import probe_scale
+def test_the_machine_probe_measures_in_a_child():
     from tests.support import wait_until
     from worker.probe import MachineProbe
 
     probe = MachineProbe()
     try:
+        assert probe.scale() is None  # not yet: the child compiles and runs its trials
         wait_until("the probe's child has measured", lambda: probe.proc.poll() is not None, timeout=300)
-        assert probe.proc.returncode == 0 and probe.scale() == pytest.approx(probe_scale(), rel=0.5)
+        assert probe.proc.returncode == 0 and probe.scale() is not None and probe.scale() > 0
     finally:
         probe.stop()

@@ -113,6 +113,23 @@ def test_sigterm_stops_the_service_gracefully(tmp_path):
     assert "Traceback" not in err and "SIGTERM received" not in err, err
 
 
+def test_the_services_dispatcher_starts_once_after_the_machine_probe(tmp_path):
+    """On an embedded Ray the dispatcher's child starts after this machine's probe, from a thread
+    that lives as long as it does (a child dies with the thread that started it: it was killed
+    at once and restarted); a sweep runs, and the stop ends it without a restart."""
+    proc, url = start_service(f"sqlite:///{tmp_path / 'once.db'}", free_port(), stderr=subprocess.PIPE)
+    try:
+        sid = httpx.post(url + "/sweeps", json={"name": "once", "env": "cartpole", "algorithm": "ac", "steps": 200,
+                                                "seeds": 4, "curve_points": 2}).json()["id"]
+        assert wait_done(lambda p: httpx.get(url + p), sid)["status"] == "done"
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert err.count("dispatching from") == 1 and "the dispatcher process ended" not in err, err
+
+
 @pytest.mark.slow
 def test_sigkill_mid_sweep_then_restart_finishes_every_trial_once(tmp_path):
     db_url = f"sqlite:///{tmp_path / 'crash.db'}"
