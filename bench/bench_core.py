@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
-from core.costs import PROBE, PROBE_SECONDS, CostModel, probe_seconds  # noqa: E402
+from core.costs import PROBE, PROBE_SECONDS, CostModel, probe_seconds, trial_cpu_seconds  # noqa: E402
 from service.store.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
@@ -144,11 +144,6 @@ def warm(kinds: list[tuple[str, str]]) -> None:
         core.run_trial(env, algorithm, {}, 10, 0, 1)
 
 
-def cpu_seconds(env: str, algorithm: str, params: dict, steps: int, curve_points: int) -> float:
-    r = core.run_trial(env, algorithm, params, steps, 0, curve_points)
-    return r.cpu_seconds if r.cpu_seconds is not None else r.seconds
-
-
 def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
     """The sweeps of ``specs`` (the thesis'): the priors' estimate (what a submit prints on an empty
     database, and scaled by this machine's probe, what mlsweep reproduce prints) beside full-length
@@ -160,7 +155,6 @@ def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
     cpus = os.cpu_count() or 1
     sweeps = [(path.stem, SweepSpec.model_validate_json(path.read_text())) for path in sorted(specs.glob("*.json"))]
     kinds = sorted({(spec.env, spec.algorithm) for _, spec in sweeps})
-    warm(kinds)
     rows, probes = [], []
     measured: dict[tuple[str, str], list[float]] = {}  # seconds, steps
     seen: set[str] = set()
@@ -170,8 +164,9 @@ def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
             probes.append(probe_seconds())
             configs, seeds = expand(spec, max_trials=10**9)
             chosen = random.Random(name).sample(configs, min(per_sweep or len(configs), len(configs)))
-            seconds = statistics.mean(pool.map(cpu_seconds, *zip(*[(c.env, c.algorithm, c.params, c.steps,
-                                                                     c.curve_points) for c in chosen], strict=True)))
+            seconds = statistics.mean(pool.map(trial_cpu_seconds, *zip(*[(c.env, c.algorithm, c.params, c.steps, 0,
+                                                                           c.curve_points) for c in chosen],
+                                                                         strict=True)))
             tally = measured.setdefault((spec.env, spec.algorithm), [0.0, 0])
             tally[0] += seconds * len(chosen)
             tally[1] += spec.steps * len(chosen)

@@ -8,8 +8,8 @@ finish (an exponentially weighted mean, quick to follow a sweep whose agents spe
 slow down), starting from what the database's finished trials measured (``from_observed``) or, on an
 empty one, from priors measured on the thesis' own configurations on a 2-core machine of ours.
 
-Priors hold for the machine they were measured on: this code's trials ran 1.5 times as long on
-one 2-core VM as on another (an AMD EPYC against an Intel Xeon).  So priors are scaled, by what
+Priors hold for the machine they were measured on: those measured on one 2-core VM (an Intel
+Xeon) estimated a full reproduction on another (an AMD EPYC) 33 % low.  So priors are scaled, by what
 a database's trials measured against them, or by a probe: a short fixed trial, timed here and on
 the priors' machine (``probe_scale``) -- for the estimate of trials that run on this machine.
 """
@@ -18,6 +18,7 @@ import statistics
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
+from typing import Any
 
 # seconds per step where nothing of the kind has finished yet: cart pole and mountain car as a
 # full reproduction of the thesis measured them (`bench/bench_core.py --calibrate-from` its
@@ -88,17 +89,20 @@ def work(model: CostModel, trials: Iterable[tuple[str, str, int, int]]) -> float
     return sum(n * model.estimate(env, algorithm, steps) for env, algorithm, steps, n in trials)
 
 
-def probe_seconds() -> float:
-    """CPU time of the probe trial here, the median of a few runs (its first run compiles it)."""
-    from core.trial import run_trial  # the trials' code, only where a probe is wanted
+def trial_cpu_seconds(env: str, algorithm: str, params: Mapping[str, Any], steps: int, seed: int = 0,
+                      curve_points: int = 1) -> float:
+    """CPU time of one trial's steps run here (its wall time where the CPU time is not known)."""
+    from core.trial import run_trial  # the trials' code, only where a trial is timed
 
+    result = run_trial(env, algorithm, params, steps, seed, curve_points)
+    return result.cpu_seconds if result.cpu_seconds is not None else result.seconds
+
+
+def probe_seconds() -> float:
+    """CPU time of the probe trial here, the median of a few runs (a short one first compiles it)."""
     env, algorithm, params, steps = PROBE
-    run_trial(env, algorithm, params, 10, 0, 1)
-    times = []
-    for seed in range(PROBE_REPEATS):
-        result = run_trial(env, algorithm, params, steps, seed, 1)
-        times.append(result.cpu_seconds if result.cpu_seconds is not None else result.seconds)
-    return statistics.median(times)
+    trial_cpu_seconds(env, algorithm, params, 10)
+    return statistics.median(trial_cpu_seconds(env, algorithm, params, steps, seed) for seed in range(PROBE_REPEATS))
 
 
 @cache

@@ -6,6 +6,7 @@ For a service whose dispatcher runs its trials on this machine (`mlsweep serve` 
 Ray); a cluster's machines are not this one, and there the database's trials scale the priors.
 """
 
+import contextlib
 import subprocess
 import sys
 import threading
@@ -29,10 +30,8 @@ class MachineProbe:
             if not self._read and self.proc.poll() is not None:
                 self._read = True
                 assert self.proc.stdout is not None
-                try:
+                with contextlib.suppress(ValueError):  # nothing printed: None
                     self._scale = float(self.proc.stdout.read()) if self.proc.returncode == 0 else None
-                except ValueError:  # nothing printed
-                    self._scale = None
             return self._scale
 
     def wait(self, timeout: float) -> None:

@@ -65,31 +65,31 @@ def dispatcher_process_hooks(settings: "Settings", ray_address: str | None) -> t
 
     child = DispatcherProcess({"MLSWEEP_DB": settings.db, "MLSWEEP_LEASE_SECONDS": str(settings.lease_seconds)},
                               ray_address)
-    starting: list[threading.Thread] = []
-    probes: list[MachineProbe] = []
+    embedded = not (ray_address or os.environ.get("RAY_ADDRESS"))
+    probe: MachineProbe | None = None
     stopping = threading.Event()
 
-    def start_after_probe(probe: MachineProbe) -> None:
-        probe.wait(PROBE_FIRST_SECONDS)  # measured alone: Ray's start beside it would slow it twofold
+    def start_child() -> None:
+        if probe is not None:  # measured alone: Ray's start beside it would slow it twofold
+            probe.wait(PROBE_FIRST_SECONDS)
         if not stopping.is_set():
             child.start()
             stopping.wait()  # the child dies with the thread that started it (PR_SET_PDEATHSIG)
 
+    starter = threading.Thread(target=start_child, name="dispatcher-start")
+
     def on_start(app: "FastAPI") -> None:
-        if ray_address or os.environ.get("RAY_ADDRESS"):
-            child.start()
-            return
-        probes.append(MachineProbe())
-        app.state.prior_scale = probes[0].scale
-        starting.append(threading.Thread(target=start_after_probe, args=(probes[0],), name="dispatcher-start"))
-        starting[0].start()
+        nonlocal probe
+        if embedded:
+            probe = MachineProbe()
+            app.state.prior_scale = probe.scale
+        starter.start()
 
     def on_stop(app: "FastAPI") -> None:
         stopping.set()
-        for probe in probes:
+        if probe is not None:
             probe.stop()
-        for thread in starting:
-            thread.join()
+        starter.join()
         child.stop()
 
     return on_start, on_stop
