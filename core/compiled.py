@@ -11,8 +11,13 @@ here is a count or a validated parameter (a ring size, a number of offsets or of
 and written with one return, views made outside branches, and callees that take arrays
 inlined (``inlined``) -- by numba, not left to LLVM, whose choice depends on the CPU (on an
 AMD znver3 it kept four small helpers of ``core.traces`` as calls, which brought the counting
-back). A field of a NamedTuple of arrays first read inside a branch counts too: read them at
-the top (``core/thesis_code/learners.py``).  ``bench/count_core.py`` counts the operations per step.
+back). The per-step helpers that take a learner group and run several times a step
+(``add_pending``, ``moved_committed_values``, ``step_group``) are inlined into the loop too: a group
+of eight arrays passed to a call cost more than their short loops (8 % of a step's instructions;
+4-12 % faster on the mountain car sweeps); ``committed_values`` and ``tile_cells`` inlined brought the
+counting back, the others saved nothing.  A field of a NamedTuple of arrays first read inside a
+branch counts too: read them at the top (``core/thesis_code/learners.py``).
+``bench/count_core.py`` counts the operations per step.
 """
 
 from numba import njit

@@ -243,7 +243,7 @@ def class_sum(w, k, features, start, end):
     return (a0 + a1) + (a2 + a3)
 
 
-@compiled
+@inlined
 def moved_committed_values(group, history, start, n_singles, m, values, out):
     """out = committed values at the new state, from ``values`` at the old one, whose
     features differ by the logged run of m changes from ``start`` (w unchanged)."""
@@ -273,7 +273,7 @@ def ring_runs(first, last, ring):
     return a, a_end, n - (a_end - a)
 
 
-@compiled
+@inlined
 def add_pending(group, last, out):
     """out[k] += sum_j c_jk g_jk x(s_j).x(s) over the uncommitted vectors j up to ``last``."""
     ring_g, ring_c, overlap = group.ring_g, group.ring_c, group.overlap
@@ -396,7 +396,7 @@ def start_column(count, var_count, sizes, slot):
         var_count[i, slot] = sizes[1] // var_count.shape[0]
 
 
-@compiled
+@inlined
 def step_group(group, t, g, step):
     """Push v_t = g_k x(s_t) (its features are the history's column t) and apply
     w_k += step_k z_t, by adding step_k lambda^(t-j) to the c of each vector j in the trace."""

@@ -38,6 +38,15 @@ for env, algorithm, params in (("cartpole", "double_ac", {"shared_critic": True}
 from core.thesis_code import code_trial
 code_trial("mountaincar", "thesis_catv", dict(alpha_w=0.01, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.75,
                                               alpha_r=0.0005, epsilon=0.1, truncated=False), 50, 0)
+# the helpers compiled into run_agent (core.compiled.inlined) have no body of their own until
+# called on their own: their bodies as numba compiles them there
+from core import params, tiles, traces, trial
+resolved = params.resolve_params("mountaincar", "catv", {})
+learners = trial.build_learners("catv", resolved, tiles.make_tile_coder("mountaincar", resolved))
+values = np.zeros(learners.critics.w.shape[1])
+traces.add_pending(learners.critics, 0, values)
+traces.moved_committed_values(learners.critics, learners.history, 0, 0, 0, values, values.copy())
+traces.step_group(learners.critics, 0, values, values)
 for env in ("pendulum", "acrobot"):  # their own compiled functions, without two more kernels to compile
     e, p = envs.environment(env), envs.constants_of(env)
     state, out = np.zeros(len(e.variables)), np.zeros(len(e.variables))
