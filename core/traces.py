@@ -85,11 +85,13 @@ class History(NamedTuple):
 class Group(NamedTuple):
     w: np.ndarray  # float64[n_features, K]: committed weights
     cw: np.ndarray  # float64[K, 3]: the weight of each class, per learner
-    cw2: np.ndarray  # float64[K, 3]: its square
+    cw2: np.ndarray  # float64[n_kinds, 3]: the squares of the group's distinct rows of cw
+    kind: np.ndarray  # int64[K]: which of them is learner k's
     ring_g: np.ndarray  # float64[K, ring]: the pushed vectors' coefficients g
     ring_c: np.ndarray  # float64[K, ring]: their sums c so far
-    # float64[K, ring]: x(s_j).x(s) of each stored state j with the current state s, per
-    # learner (its class weights), refreshed when the state moves
+    # float64[n_kinds, ring]: x(s_j).x(s) of each stored state j with the current state s, per
+    # kind of class weights (learners with the same ones share a row: the same numbers),
+    # refreshed when the state moves
     overlap: np.ndarray
     pw: np.ndarray  # float64[L]: lambda^(L-1-q): the decay of the vector q steps after the trace's oldest
     done: np.ndarray  # int64[1]: the last committed step
@@ -123,8 +125,10 @@ def make_group(w: np.ndarray, class_w: np.ndarray, lam: float, threshold: float,
     weights ``w`` (``initial_weights``, or a workspace's table reset to them)."""
     k = len(class_w)
     length = trace_length(lam, threshold)
-    return Group(w, np.ascontiguousarray(class_w), class_w**2, np.zeros((k, ring)), np.zeros((k, ring)),
-                 np.zeros((k, ring)), decays(lam, length), np.full(1, -1, dtype=np.int64))
+    kinds, kind = np.unique(class_w, axis=0, return_inverse=True)
+    return Group(w, np.ascontiguousarray(class_w), kinds**2, kind.reshape(k).astype(np.int64), np.zeros((k, ring)),
+                 np.zeros((k, ring)), np.zeros((len(kinds), ring)), decays(lam, length),
+                 np.full(1, -1, dtype=np.int64))
 
 
 class Written(NamedTuple):
@@ -276,13 +280,13 @@ def ring_runs(first, last, ring):
 @inlined
 def add_pending(group, last, out):
     """out[k] += sum_j c_jk g_jk x(s_j).x(s) over the uncommitted vectors j up to ``last``."""
-    ring_g, ring_c, overlap = group.ring_g, group.ring_c, group.overlap
+    ring_g, ring_c, overlap, kind = group.ring_g, group.ring_c, group.overlap, group.kind
     first = max(group.done[0] + 1, 0)
     if last < first:
         return
     a, a_end, b_end = ring_runs(first, last, ring_g.shape[1])
     for k in range(ring_g.shape[0]):
-        g, c, o = ring_g[k], ring_c[k], overlap[k]
+        g, c, o = ring_g[k], ring_c[k], overlap[kind[k]]
         total = pending_sum(g[a:a_end], c[a:a_end], o[a:a_end], out[k])
         out[k] = pending_sum(g[:b_end], c[:b_end], o[:b_end], total)
 
@@ -298,7 +302,7 @@ def pending_sum(g, c, overlap, total):
 
 @compiled
 def refresh_overlaps(group, history):
-    """overlap[k, j] = x(s_j).x(s) = sum over classes of weight^2 x matching tilings."""
+    """overlap[kind, j] = x(s_j).x(s) = sum over classes of weight^2 x matching tilings."""
     cw2, overlap, count = group.cw2, group.overlap, history.matches
     bias, singles, pairs = count[0], count[1], count[2]
     for k in range(cw2.shape[0]):
