@@ -305,11 +305,11 @@ def refresh_overlaps(group, history):
     """overlap[kind, j] = x(s_j).x(s) = sum over classes of weight^2 x matching tilings."""
     cw2, overlap, count = group.cw2, group.overlap, history.matches
     bias, singles, pairs = count[0], count[1], count[2]
-    for k in range(cw2.shape[0]):
-        w_bias, w_single, w_pair = cw2[k, 0], cw2[k, 1], cw2[k, 2]
-        overlap_k = overlap[k]
-        for slot in range(overlap_k.shape[0]):
-            overlap_k[slot] = w_bias * bias[slot] + w_single * singles[slot] + w_pair * pairs[slot]
+    for kind in range(cw2.shape[0]):  # a row per kind of class weights, not per learner
+        w_bias, w_single, w_pair = cw2[kind, 0], cw2[kind, 1], cw2[kind, 2]
+        row = overlap[kind]
+        for slot in range(row.shape[0]):
+            row[slot] = w_bias * bias[slot] + w_single * singles[slot] + w_pair * pairs[slot]
 
 
 @compiled

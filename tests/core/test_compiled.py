@@ -38,8 +38,8 @@ for env, algorithm, params in (("cartpole", "double_ac", {"shared_critic": True}
 from core.thesis_code import code_trial
 code_trial("mountaincar", "thesis_catv", dict(alpha_w=0.01, alpha_theta=0.1, lambda_w=0.9375, lambda_theta=0.75,
                                               alpha_r=0.0005, epsilon=0.1, truncated=False), 50, 0)
-# the helpers compiled into run_agent (core.compiled.inlined) have no body of their own until
-# called on their own: their bodies as numba compiles them there
+# the helpers inlined into run_agent (core.compiled.inlined) get a body of their own only when
+# called on their own: compiled so, for their own code to be read
 from core import params, tiles, traces, trial
 resolved = params.resolve_params("mountaincar", "catv", {})
 learners = trial.build_learners("catv", resolved, tiles.make_tile_coder("mountaincar", resolved))
