@@ -24,7 +24,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from core.compiled import compiled
+from core.compiled import compiled, in_process
 from core.envs.environment import env_observe, env_reset, env_step
 from core.policy import (
     actor_sigma,
@@ -303,3 +303,9 @@ def run_agent(agent, constants, coder, history, critics, actors, written, steps,
         c_comm[:] = c_comm_next
         a_comm[:] = a_comm_next
     return total, events, curve
+
+
+# the same loop for an environment outside ``core.envs.SHARED``: cached, its specialisation would
+# sit in the index beside every other, and a process that cannot import that environment's module
+# (``mlsweep serve`` after a script or the tests registered one) would fail to load run_agent at all
+run_agent_in_process = in_process(run_agent.py_func)

@@ -23,5 +23,8 @@ branch counts too: read them at the top (``core/thesis_code/learners.py``).
 from numba import njit
 
 compiled = njit(cache=True, error_model="numpy")
+# compiled in this process only, never cached: numba keeps every specialisation of a function in
+# one index per cache, and a process that cannot import the class of one of them cannot read any
+in_process = njit(error_model="numpy")
 # compiled into each caller, at numba's level
 inlined = njit(cache=True, error_model="numpy", inline="always")

@@ -7,8 +7,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from core.agents import Agent, run_agent
-from core.envs import environment
+from core.agents import Agent, run_agent, run_agent_in_process
+from core.envs import SHARED, environment
 from core.errors import ParameterError
 from core.params import THESIS, resolve_params
 from core.policy import initial_sigma_preference
@@ -130,11 +130,12 @@ def run_trial_recorded(
     learners = build_learners(algorithm, r, coder, workspace)
     agent_rng, env_rng = trial_streams(seed)
     actions = np.zeros((steps if record else 0, 2))
+    kernel = run_agent if env in SHARED else run_agent_in_process
     start, cpu = time.perf_counter(), time.thread_time()
     try:
-        total, events, curve = run_agent(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
-                                         learners.history, learners.critics, learners.actors, learners.tables.written,
-                                         steps, curve_points, agent_rng, env_rng, actions)
+        total, events, curve = kernel(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
+                                      learners.history, learners.critics, learners.actors, learners.tables.written,
+                                      steps, curve_points, agent_rng, env_rng, actions)
     finally:
         seconds, cpu = time.perf_counter() - start, time.thread_time() - cpu
         if workspace is not None:

@@ -3,7 +3,9 @@ core.run_trial (the same as the plain reference), is listed by GET /envs with it
 is validated like the others, and runs as a sweep through a real `mlsweep serve` whose
 processes learn of it from MLSWEEP_ENVIRONMENTS -- and no file outside tests/ names it."""
 
+import os
 import subprocess
+import sys
 from pathlib import Path
 
 import httpx
@@ -73,6 +75,24 @@ def test_get_envs_lists_it_with_its_parameters(client):
     refused = client.post("/sweeps", json={"name": "x", "env": "corridor", "algorithm": "ac", "steps": 200,
                                            "seeds": 1, "params": {"speed": 0}})
     assert refused.status_code == 422 and "speed" in refused.text
+
+
+@pytest.mark.slow
+def test_a_process_that_cannot_import_it_still_loads_the_cached_kernels(tmp_path):
+    """Registered by an import of its own (as here, or by a user's script), its kernel is compiled
+    in that process and not cached: numba keeps every specialisation of run_agent in one index, and
+    ``mlsweep serve`` after ``./dev test`` -- a process that cannot import tests/ -- could not read
+    it at all (seen: ModuleNotFoundError: No module named 'tests')."""
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env.pop("PYTHONPATH", None)
+    subprocess.run([sys.executable, "-c", "import tests.plugins.corridor, core; "
+                    "core.run_trial('corridor', 'ac', {}, 50, 0, 1); core.run_trial('cartpole', 'ac', {}, 50, 0, 1)"],
+                   cwd=ROOT, env=env, check=True)
+    run_there = ("import importlib.util, core; "
+                 "print(importlib.util.find_spec('tests'), core.run_trial('cartpole', 'ac', {}, 50, 0, 1).steps)")
+    elsewhere = subprocess.run([sys.executable, "-c", run_there], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert elsewhere.returncode == 0, elsewhere.stderr[-2000:]
+    assert elsewhere.stdout.split() == ["None", "50"]  # it could not import tests/, and ran
 
 
 @pytest.mark.ray

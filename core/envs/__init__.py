@@ -23,6 +23,10 @@ for _info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
         register(importlib.import_module(f"{__name__}.{_info.name}").ENVIRONMENT)
 for _module in plugin_modules():
     importlib.import_module(_module)
+# the environments every process sharing this version's compile cache knows (core.compile_cache):
+# kernels for these may be cached; one registered later, by a module imported on its own (a
+# script's, a test's), is compiled in its process only (core.trial)
+SHARED = frozenset(ENVIRONMENTS)
 
 
 def constants_of(env: str, params: Mapping[str, float] | None = None) -> object:
@@ -45,4 +49,4 @@ def step(
     return nxt, float(reward), bool(terminal)
 
 
-__all__ = ["ENVIRONMENTS", "Environment", "TileVariable", "constants_of", "environment", "register", "step"]
+__all__ = ["ENVIRONMENTS", "SHARED", "Environment", "TileVariable", "constants_of", "environment", "register", "step"]
