@@ -15,8 +15,9 @@ back). The per-step helpers that take a learner group and run several times a st
 (``add_pending``, ``moved_committed_values``, ``step_group``) are inlined into the loop too: a group
 of eight arrays passed to a call cost more than their short loops (8 % of a step's instructions;
 4-12 % faster on the mountain car sweeps); ``committed_values`` and ``tile_cells`` inlined brought the
-counting back, the others saved nothing.  A field of a NamedTuple of arrays first read inside a
-branch counts too: read them at the top (``core/thesis_code/learners.py``).
+counting back, the others saved nothing; ``commit_group``'s ``telescope_pair`` and ``add_to_pair``
+left to LLVM stayed calls and brought back 24 operations a commit.  A field of a NamedTuple of
+arrays first read inside a branch counts too: read them at the top (``core/thesis_code/learners.py``).
 ``bench/count_core.py`` counts the operations per step.
 """
 

@@ -430,7 +430,10 @@ def commit_group(group, history, t):
     """Write the vectors done[0]+1 .. t-L+1 (their L steps over) into w, by telescoping.
 
     Each learner's additions come in the order of the logged changes; learners write
-    disjoint entries, so each learner's are written on their own."""
+    disjoint entries.  Two neighbouring learners are written together (their weights of a
+    feature sit side by side: one vector operation for both); the one of the two with nothing
+    to add then adds 0.0, which leaves every weight as it was (none is ever -0.0: they start
+    at +0.0 or a nonzero value, and a sum is -0.0 only of two -0.0)."""
     w, cw, ring_g, ring_c, done = group.w, group.cw, group.ring_g, group.ring_c, group.done
     sizes, ring_idx, ev_old, ev_new = history.sizes, history.ring_idx, history.ev_old, history.ev_new
     ev_start, ev_n, ev_singles = history.ev_start, history.ev_n, history.ev_singles
@@ -441,25 +444,44 @@ def commit_group(group, history, t):
     ring = ring_g.shape[1]
     last_slot = upto % ring
     last = ring_idx[last_slot]
-    for k in range(w.shape[1]):
-        if not any_pushed(ring_g, k, first, upto):
-            continue  # an unchosen type's learner has nothing to write
-        running = 0.0
+    n = w.shape[1]
+    for k in range(0, n, 2):
+        pair = k + 1 < n
+        # an unchosen type's learner has nothing to write (and its c may be inf where g is 0)
+        on_a = any_pushed(ring_g, k, first, upto)
+        on_b = pair and any_pushed(ring_g, k + 1, first, upto)
+        if not (on_a or on_b):
+            continue
+        run_a = run_b = 0.0
         s = first % ring
         for _ in range(first, upto):
-            running += ring_c[k, s] * ring_g[k, s]
-            if running != 0.0:
+            if on_a:
+                run_a += ring_c[k, s] * ring_g[k, s]
+            if on_b:
+                run_b += ring_c[k + 1, s] * ring_g[k + 1, s]
+            if run_a != 0.0 or run_b != 0.0:
                 # positions unsigned: numba tests a signed index for Python's a[-1]
                 start = np.uint64(ev_start[s])
                 singles_end = start + np.uint64(ev_singles[s])
-                telescope(w, k, ev_old, ev_new, start, singles_end, running * cw[k, 1])
-                telescope(w, k, ev_old, ev_new, singles_end, start + np.uint64(ev_n[s]), running * cw[k, 2])
+                end = start + np.uint64(ev_n[s])
+                if pair:
+                    telescope_pair(w, k, ev_old, ev_new, start, singles_end, run_a * cw[k, 1], run_b * cw[k + 1, 1])
+                    telescope_pair(w, k, ev_old, ev_new, singles_end, end, run_a * cw[k, 2], run_b * cw[k + 1, 2])
+                else:
+                    telescope(w, k, ev_old, ev_new, start, singles_end, run_a * cw[k, 1])
+                    telescope(w, k, ev_old, ev_new, singles_end, end, run_a * cw[k, 2])
             s = s + 1 if s + 1 < ring else 0
-        running += ring_c[k, last_slot] * ring_g[k, last_slot]
+        if on_a:
+            run_a += ring_c[k, last_slot] * ring_g[k, last_slot]
+        if on_b:
+            run_b += ring_c[k + 1, last_slot] * ring_g[k + 1, last_slot]
         start = np.uint64(0)
         for cls in range(3):
             end = start + np.uint64(sizes[cls])
-            add_to(w, k, last, start, end, running * cw[k, cls])
+            if pair:
+                add_to_pair(w, k, last, start, end, run_a * cw[k, cls], run_b * cw[k + 1, cls])
+            else:
+                add_to(w, k, last, start, end, run_a * cw[k, cls])
             start = end
     done[0] = max(done[0], upto)
 
@@ -485,7 +507,26 @@ def telescope(w, k, old, new, start, end, add):
         w[new[q], k] -= add
 
 
+@inlined
+def telescope_pair(w, k, old, new, start, end, add_a, add_b):
+    """``telescope`` for learners k and k + 1 at once."""
+    for q in range(start, end):
+        o, f = old[q], new[q]
+        w[o, k] += add_a
+        w[o, k + 1] += add_b
+        w[f, k] -= add_a
+        w[f, k + 1] -= add_b
+
+
 @compiled
 def add_to(w, k, features, start, end, add):
     for q in range(start, end):
         w[features[q], k] += add
+
+
+@inlined
+def add_to_pair(w, k, features, start, end, add_a, add_b):
+    for q in range(start, end):
+        f = features[q]
+        w[f, k] += add_a
+        w[f, k + 1] += add_b
