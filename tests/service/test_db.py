@@ -202,12 +202,16 @@ def test_enqueue_expands_the_grid(sessions):
 def _claim_loop(url, worker, out, batch=7, ready=None):
     sessions = make_sessionmaker(make_engine(url))
     if ready is not None:  # start together: on a busy machine one could finish before the other began
-        ready.wait()
+        ready.wait(timeout=60)
     while True:
         with session_scope(sessions) as session:
             got = queue.claim_pending_trials(session=session, worker=worker, limit=batch, lease_seconds=60)
         if not got:
             break
+        if ready is not None and not out:
+            # and go on together after a first claim each: SQLite's lock is not fair, and on a fast
+            # machine one thread took all 2,000 while the other's busy handler slept
+            ready.wait(timeout=60)
         out.extend(c.trial_id for c in got)
 
 
