@@ -48,14 +48,24 @@ def address_of(library, name: str) -> int:  # type: ignore[no-untyped-def]
 
 def child(spec_file: Path, index: int, steps: int, out: Path) -> None:
     """Compile, write every function's address (and code, for --instructions), run the trial."""
-    from numba.core.registry import CPUDispatcher
-
     import core
     from service.store.specs import SweepSpec, expand
 
     spec = SweepSpec.model_validate_json(spec_file.read_text())
     config = expand(spec, max_trials=10**9)[0][index]
     core.run_trial(config.env, config.algorithm, config.params, 10, 0, 1)
+    write_function_table(out, code=True)
+    own = {k: config.params[k] for k in [*spec.params, *spec.grid]}
+    print(f"{spec_file.stem} configuration {index}: {config.algorithm} on {config.env}, {own}", flush=True)
+    result = core.run_trial(config.env, config.algorithm, config.params, steps, 0, 10)
+    print(f"{steps:,} steps in {result.seconds:.2f} s: {1e6 * result.seconds / steps:.2f} us per step")
+
+
+def write_function_table(out: Path, code: bool = False) -> None:
+    """``out/functions.txt``: the address, size and name of every compiled function of core loaded
+    in this process (with ``code``, each one's machine code beside it, ``ADDRESS.bin``)."""
+    from numba.core.registry import CPUDispatcher
+
     functions: dict[int, tuple[int, str]] = {}  # address: (size, name)
     libraries = {id(o.library): o.library for name, m in list(sys.modules.items()) if name.startswith("core")
                  for v in vars(m).values() if isinstance(v, CPUDispatcher) for o in v.overloads.values()}
@@ -75,11 +85,14 @@ def child(spec_file: Path, index: int, steps: int, out: Path) -> None:
     with open(out / "functions.txt", "w") as f:
         for address, (size, name) in sorted(functions.items()):
             f.write(f"{address} {size} {name}\n")
-            (out / f"{address}.bin").write_bytes(ctypes.string_at(address, size))
-    own = {k: config.params[k] for k in [*spec.params, *spec.grid]}
-    print(f"{spec_file.stem} configuration {index}: {config.algorithm} on {config.env}, {own}", flush=True)
-    result = core.run_trial(config.env, config.algorithm, config.params, steps, 0, 10)
-    print(f"{steps:,} steps in {result.seconds:.2f} s: {1e6 * result.seconds / steps:.2f} us per step")
+            if code:
+                (out / f"{address}.bin").write_bytes(ctypes.string_at(address, size))
+
+
+def function_of(table: list[list[str]], starts: list[int], ip: int) -> str | None:
+    """The name of the function of ``functions.txt`` (``table``, its ``starts``) that holds ``ip``."""
+    i = bisect.bisect_right(starts, ip) - 1
+    return table[i][2] if i >= 0 and ip < starts[i] + int(table[i][1]) else None
 
 
 def refcount_functions() -> dict[int, tuple[int, str]]:
@@ -123,9 +136,8 @@ def main() -> None:
             if "JIT" not in dso and "perf-" not in dso:
                 continue  # compiling, Python, NumPy's generator: not the trial's own code
             ip = int(ip_text, 16)
-            i = bisect.bisect_right(starts, ip) - 1
-            if i >= 0 and ip < starts[i] + int(table[i][1]):
-                shares[table[i][2]] += 1
+            if (name := function_of(table, starts, ip)) is not None:
+                shares[name] += 1
                 hits[ip] += 1
         total = sum(shares.values())
         print(f"\nshare of the samples in compiled code ({total:,})")
