@@ -49,6 +49,7 @@ COMMIT_EVERY = 16
 # features and positions, stored unsigned: numba adds a test for a negative index (Python's
 # a[-1]) to every read with a signed index from memory, and these are most of the reads
 FEATURE = np.uint32
+TILED_BLOCK = 4096  # rows of initial weights tiled, then copied (``initial_weights``)
 
 
 def trace_length(lam: float, threshold: float) -> int:
@@ -114,21 +115,43 @@ def make_history(n_active: int, sizes: np.ndarray, n_vars: int, longest: int) ->
 
 def initial_weights(n_features: int, initial: np.ndarray) -> np.ndarray:
     """float64[n_features, K]: learner k's weight ``initial[k]`` on every feature."""
-    # the allocator's zero pages when every weight starts at 0; else a tiled row (a broadcast
-    # assignment to the strided columns takes 9 times as long)
     k = len(initial)
-    return np.zeros((n_features, k)) if not initial.any() else np.tile(initial, n_features).reshape(n_features, k)
+    if not initial.any():
+        return np.zeros((n_features, k))  # the allocator's zero pages
+    # a block of tiled rows (a broadcast assignment to the strided columns takes 9 times as
+    # long), copied over the rest while it is in the cache: a third of np.tile's time for all
+    w = np.empty((n_features, k))
+    block = min(TILED_BLOCK, n_features)
+    w[:block] = np.tile(initial, block).reshape(block, k)
+    for start in range(block, n_features, block):
+        stop = min(start + block, n_features)
+        w[start:stop] = w[: stop - start]
+    return w
 
 
-def make_group(w: np.ndarray, class_w: np.ndarray, lam: float, threshold: float, ring: int) -> Group:
-    """A group of ``len(class_w)`` learners (``class_w[k]``: its 3 class weights) on the
-    weights ``w`` (``initial_weights``, or a workspace's table reset to them)."""
-    k = len(class_w)
-    length = trace_length(lam, threshold)
+class GroupPlan(NamedTuple):
+    """What a group's trials share whatever their seed: its learners' class weights and its
+    decays (``Group``'s fields of those names; read, never written, by the loop)."""
+
+    cw: np.ndarray
+    cw2: np.ndarray
+    kind: np.ndarray
+    pw: np.ndarray
+
+
+def plan_group(class_w: np.ndarray, lam: float, threshold: float) -> GroupPlan:
+    """The plan of a group of ``len(class_w)`` learners (``class_w[k]``: its 3 class weights)."""
     kinds, kind = np.unique(class_w, axis=0, return_inverse=True)
-    return Group(w, np.ascontiguousarray(class_w), kinds**2, kind.reshape(k).astype(np.int64), np.zeros((k, ring)),
-                 np.zeros((k, ring)), np.zeros((len(kinds), ring)), decays(lam, length),
-                 np.full(1, -1, dtype=np.int64))
+    return GroupPlan(np.ascontiguousarray(class_w), kinds**2, kind.reshape(len(class_w)).astype(np.int64),
+                     decays(lam, trace_length(lam, threshold)))
+
+
+def make_group(w: np.ndarray, plan: GroupPlan, ring: int) -> Group:
+    """A group of ``plan``'s learners on the weights ``w`` (``initial_weights``, or a workspace's
+    table reset to them), nothing pushed yet."""
+    k, kinds = plan.cw.shape[0], plan.cw2.shape[0]
+    return Group(w, plan.cw, plan.cw2, plan.kind, np.zeros((k, ring)), np.zeros((k, ring)), np.zeros((kinds, ring)),
+                 plan.pw, np.full(1, -1, dtype=np.int64))
 
 
 class Written(NamedTuple):

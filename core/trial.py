@@ -14,7 +14,7 @@ from core.params import THESIS, resolve_params
 from core.policy import initial_sigma_preference
 from core.thesis_code import code_trial
 from core.tiles import TileCoder, make_tile_coder
-from core.traces import Group, History, make_group, make_history, trace_length
+from core.traces import Group, GroupPlan, History, make_group, make_history, plan_group, trace_length
 from core.workspace import Tables, Workspace, fresh_tables, worth_reusing
 
 # The version of run_trial's results.  Bump it with any change to core that gives a
@@ -43,6 +43,16 @@ def trial_streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
     return np.random.Generator(np.random.PCG64(agent)), np.random.Generator(np.random.PCG64(env))
 
 
+class LearnerPlan(NamedTuple):
+    """What the learners of a configuration's trials share whatever their seed."""
+
+    critics: GroupPlan
+    actors: GroupPlan
+    critic_init: np.ndarray  # each critic's initial weight, on every feature
+    actor_init: np.ndarray
+    longest: int  # the longer trace, in steps
+
+
 class Learners(NamedTuple):
     history: History
     critics: Group
@@ -50,10 +60,8 @@ class Learners(NamedTuple):
     tables: Tables  # their weights, and the rows a trial writes
 
 
-def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder,
-                   workspace: Workspace | None = None) -> Learners:
-    """The shared history and the critic and actor groups, with the initial weights of design §3
-    (on tables lent by ``workspace`` where one is given: they mark the rows the trial writes)."""
+def plan_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder) -> LearnerPlan:
+    """The critic and actor groups of an algorithm, with the initial weights of design §3."""
     n = r["n_types"]
     double = algorithm == "double_ac"
     cw = coder.class_weights
@@ -68,14 +76,21 @@ def build_learners(algorithm: str, r: Mapping[str, Any], coder: TileCoder,
     actor_init = np.zeros(len(actor_cw))
     actor_init[0 : 2 * n : 2] = centres * per_feature
     actor_init[1 : 2 * n : 2] = initial_sigma_preference() * per_feature
-    tables = (workspace.lend if workspace is not None else fresh_tables)(coder.n_features, critic_init, actor_init)
     thr = r["trace_threshold"]
     longest = max(trace_length(r["lambda_w"], thr), trace_length(r["lambda_theta"], thr))
-    history = make_history(coder.n_active, coder.sizes, len(coder.low), longest)
+    return LearnerPlan(plan_group(np.array(critic_cw), r["lambda_w"], thr),
+                       plan_group(np.array(actor_cw), r["lambda_theta"], thr), critic_init, actor_init, longest)
+
+
+def build_learners(plan: LearnerPlan, coder: TileCoder, workspace: Workspace | None = None) -> Learners:
+    """A trial's shared history and its critic and actor groups at their initial weights (on
+    tables lent by ``workspace`` where one is given: they mark the rows the trial writes)."""
+    tables = (workspace.lend if workspace is not None else fresh_tables)(coder.n_features, plan.critic_init,
+                                                                         plan.actor_init)
+    history = make_history(coder.n_active, coder.sizes, len(coder.low), plan.longest)
     ring = history.ring_idx.shape[0]
-    critics = make_group(tables.critic_w, np.array(critic_cw), r["lambda_w"], thr, ring)
-    actors = make_group(tables.actor_w, np.array(actor_cw), r["lambda_theta"], thr, ring)
-    return Learners(history, critics, actors, tables)
+    return Learners(history, make_group(tables.critic_w, plan.critics, ring),
+                    make_group(tables.actor_w, plan.actors, ring), tables)
 
 
 def agent_settings(algorithm: str, r: Mapping[str, Any]) -> Agent:
@@ -89,6 +104,31 @@ def agent_settings(algorithm: str, r: Mapping[str, Any]) -> Agent:
                  shared_critic=bool(r.get("shared_critic", False)))
 
 
+class Prepared(NamedTuple):
+    """A configuration made ready to run: what its trials share whatever their seed, made once
+    for every seed of it that a batch runs (``worker.tasks.run_batch``).  Its arrays are read,
+    never written, by a trial."""
+
+    env: str
+    algorithm: str
+    resolved: dict[str, Any]
+    coder: TileCoder | None  # None for the thesis code's agents, which tile in their own way
+    plan: LearnerPlan | None
+    agent: Agent | None
+    constants: Any  # the environment's, as its compiled step takes them
+
+
+def prepare(env: str, algorithm: str, params: Mapping[str, Any] | None) -> Prepared:
+    """Resolve and check a configuration, and make what all its trials share; raises
+    ParameterError naming the first offending parameter."""
+    r = resolve_params(env, algorithm, params)
+    if algorithm in THESIS:
+        return Prepared(env, algorithm, r, None, None, None, None)
+    coder = make_tile_coder(env, r)
+    return Prepared(env, algorithm, r, coder, plan_learners(algorithm, r, coder), agent_settings(algorithm, r),
+                    environment(env).make_constants(r))
+
+
 def run_trial(
     env: str,
     algorithm: str,
@@ -100,7 +140,7 @@ def run_trial(
 ) -> TrialResult:
     """Run one trial; the same inputs give bit-identical results in any process.  Trials run
     one after another may share a ``workspace`` (``core.workspace``): the same results, sooner."""
-    return run_trial_recorded(env, algorithm, params, steps, seed, curve_points, workspace=workspace)[0]
+    return run_prepared(prepare(env, algorithm, params), steps, seed, curve_points, workspace=workspace)[0]
 
 
 def run_trial_recorded(
@@ -114,7 +154,13 @@ def run_trial_recorded(
     workspace: Workspace | None = None,
 ) -> tuple[TrialResult, np.ndarray]:
     """``run_trial``, and with ``record`` each step's (type, action) as float64[steps, 2]."""
-    r = resolve_params(env, algorithm, params)
+    return run_prepared(prepare(env, algorithm, params), steps, seed, curve_points, record, workspace)
+
+
+def run_prepared(p: Prepared, steps: int, seed: int, curve_points: int = 100, record: bool = False,
+                 workspace: Workspace | None = None) -> tuple[TrialResult, np.ndarray]:
+    """``run_trial_recorded`` of a prepared configuration: the same result, without making again
+    what its trials share."""
     if isinstance(steps, bool) or not isinstance(steps, int) or not 1 <= steps <= MAX_STEPS:
         raise ParameterError("steps", f"must be an integer from 1 to {MAX_STEPS}")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
@@ -122,20 +168,20 @@ def run_trial_recorded(
     if (isinstance(curve_points, bool) or not isinstance(curve_points, int)
             or not 1 <= curve_points <= min(steps, MAX_CURVE_POINTS)):
         raise ParameterError("curve_points", f"must be an integer from 1 to min(steps, {MAX_CURVE_POINTS})")
-    if algorithm in THESIS:
-        return _thesis_trial(env, algorithm, r, steps, seed, curve_points, record)
-    coder = make_tile_coder(env, r)
+    if p.coder is None or p.plan is None or p.agent is None:
+        return _thesis_trial(p.env, p.algorithm, p.resolved, steps, seed, curve_points, record)
+    coder = p.coder
     if workspace is not None and not worth_reusing(steps, coder.n_active, coder.n_features):
         workspace = None
-    learners = build_learners(algorithm, r, coder, workspace)
+    learners = build_learners(p.plan, coder, workspace)
     agent_rng, env_rng = trial_streams(seed)
     actions = np.zeros((steps if record else 0, 2))
-    kernel = run_agent if env in SHARED else run_agent_in_process
+    kernel = run_agent if p.env in SHARED else run_agent_in_process
     start, cpu = time.perf_counter(), time.thread_time()
     try:
-        total, events, curve = kernel(agent_settings(algorithm, r), environment(env).make_constants(r), coder,
-                                      learners.history, learners.critics, learners.actors, learners.tables.written,
-                                      steps, curve_points, agent_rng, env_rng, actions)
+        total, events, curve = kernel(p.agent, p.constants, coder, learners.history, learners.critics,
+                                      learners.actors, learners.tables.written, steps, curve_points, agent_rng,
+                                      env_rng, actions)
     finally:
         seconds, cpu = time.perf_counter() - start, time.thread_time() - cpu
         if workspace is not None:

@@ -216,9 +216,13 @@ class Dispatcher:
         if not self._claimed or len(self._in_flight) >= capacity:
             return
         work = sum(self._estimate(c) for c in self._claimed)
+        cpus = max(1, round(capacity / self.in_flight_per_cpu))
         while self._claimed and len(self._in_flight) < capacity:
-            # no more than a fair share of what is claimed: every free slot gets work
-            target = min(self.batch_seconds, work / (capacity - len(self._in_flight)))
+            # no more than a free slot's share of what is claimed and not yet sent, nor a CPU's:
+            # every free slot gets work, and as a sweep's last trials are sent its tasks shrink
+            # by halves (guided self-scheduling), so that the CPUs finish together instead of
+            # one waiting for another's last full task
+            target = min(self.batch_seconds, work / max(capacity - len(self._in_flight), cpus))
             batch = [self._claimed.popleft()]
             cost = self._estimate(batch[0])
             while (self._claimed and len(batch) < self.max_batch

@@ -15,8 +15,7 @@ from typing import Any
 
 import ray
 
-import core
-from core.trial import TrialResult
+from core.trial import Prepared, TrialResult, prepare, run_prepared
 from core.workspace import Workspace
 from service.store.queue import ClaimedTrial
 
@@ -35,16 +34,25 @@ class Outcome:
     wall_seconds: float  # the trial's whole time in the task
 
 
-def run_batch(trials: Sequence[ClaimedTrial], run: Callable[..., TrialResult] = core.run_trial) -> list[Outcome]:
-    """Each trial in turn, its result or its error; they share one workspace (``core.workspace``:
-    a trial's weights reused by the next of the same shape)."""
+def run_claimed(p: Prepared, c: ClaimedTrial, workspace: Workspace) -> TrialResult:
+    """A claimed trial of the prepared configuration ``p`` (its own)."""
+    return run_prepared(p, c.steps, c.seed, c.curve_points, workspace=workspace)[0]
+
+
+def run_batch(trials: Sequence[ClaimedTrial],
+              run: Callable[[Prepared, ClaimedTrial, Workspace], TrialResult] = run_claimed) -> list[Outcome]:
+    """Each trial in turn, its result or its error.  A configuration is prepared once for all
+    its seeds in the batch, and the trials share one workspace (``core.workspace``: a trial's
+    weights reused by the next of the same shape)."""
     out = []
     workspace = Workspace()
+    prepared: dict[int, Prepared] = {}
     for c in trials:
         start = time.perf_counter()
         try:
-            result: TrialResult | None = run(c.env, c.algorithm, c.params, c.steps, c.seed, c.curve_points,
-                                             workspace=workspace)
+            if c.config_id not in prepared:
+                prepared[c.config_id] = prepare(c.env, c.algorithm, c.params)
+            result: TrialResult | None = run(prepared[c.config_id], c, workspace)
             error = None
         except Exception as e:  # noqa: BLE001 - the trial's own failure is its outcome
             result, error = None, f"{type(e).__name__}: {e}"

@@ -42,7 +42,8 @@ code_trial("mountaincar", "thesis_catv", dict(alpha_w=0.01, alpha_theta=0.1, lam
 # called on their own: compiled so, for their own code to be read
 from core import params, tiles, traces, trial
 resolved = params.resolve_params("mountaincar", "catv", {})
-learners = trial.build_learners("catv", resolved, tiles.make_tile_coder("mountaincar", resolved))
+coder = tiles.make_tile_coder("mountaincar", resolved)
+learners = trial.build_learners(trial.plan_learners("catv", resolved, coder), coder)
 values = np.zeros(learners.critics.w.shape[1])
 traces.add_pending(learners.critics, 0, values)
 traces.moved_committed_values(learners.critics, learners.history, 0, 0, 0, values, values.copy())

@@ -8,7 +8,7 @@ import pytest
 
 from core.params import resolve_params
 from core.tiles import make_tile_coder
-from core.trial import build_learners, run_trial_recorded
+from core.trial import build_learners, plan_learners, run_trial_recorded
 from core.workspace import Workspace
 
 # of different shapes, initial weights and trace decays, with terminal resets, one after another and
@@ -48,8 +48,9 @@ def test_a_table_given_back_is_at_its_initial_weights_again():
     coder = make_tile_coder("cartpole", r)
     workspace = Workspace()
     run_trial_recorded("cartpole", "double_ac", {"lambda_theta": 0.9375}, 3000, 0, 10, workspace=workspace)
-    lent = build_learners("double_ac", r, coder, workspace)
-    fresh = build_learners("double_ac", r, coder)
+    plan = plan_learners("double_ac", r, coder)
+    lent = build_learners(plan, coder, workspace)
+    fresh = build_learners(plan, coder)
     assert lent.tables.critic_w is not fresh.tables.critic_w  # the kept table, lent again
     assert np.array_equal(lent.tables.critic_w, fresh.tables.critic_w)
     assert np.array_equal(lent.tables.actor_w, fresh.tables.actor_w)

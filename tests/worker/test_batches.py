@@ -39,7 +39,7 @@ def packed(monkeypatch, trials: list[ClaimedTrial], capacity: int, **options) ->
 
 def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
     per_trial = PRIOR_SETUP + 100 * PRIOR_PER_STEP[("mountaincar", "ac")]
-    batches = packed(monkeypatch, claimed(2000, 100), capacity=4, batch_seconds=0.5)
+    batches = packed(monkeypatch, claimed(3000, 100), capacity=4, batch_seconds=0.5)
     assert len(batches) == 4
     assert all(len(b) == int(0.5 / per_trial) or len(b) == int(0.5 / per_trial) + 1 for b in batches), \
         [len(b) for b in batches]
@@ -50,9 +50,32 @@ def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
 def test_a_long_trial_goes_alone_and_little_work_is_spread_over_every_free_slot(monkeypatch):
     long = claimed(3, 1_000_000)  # 2 s each, over the batch's 0.25 s
     assert packed(monkeypatch, long, capacity=4) == [[1], [2], [3]]
-    few = claimed(8, 1000)  # 24 ms of work: 2 trials to each of 4 slots, not 8 in one task
-    assert packed(monkeypatch, few, capacity=4) == [[1, 2], [3, 4], [5, 6], [7, 8]]
+    few = claimed(8, 1000)  # 24 ms of work: 2 trials to each free slot, not 8 in one task, and the
+    # last slot's share halved (at most a CPU's: of 2 CPUs, with 2 slots each)
+    assert packed(monkeypatch, few, capacity=4) == [[1, 2], [3, 4], [5, 6], [7]]
     assert packed(monkeypatch, claimed(10, 100), capacity=4, max_batch=2) == [[1, 2], [3, 4], [5, 6], [7, 8]]
+
+
+def test_tasks_shrink_by_halves_as_the_claimed_work_runs_out(monkeypatch):
+    """A sweep's end: one slot frees at a time, and each gets half of what is left, so that the last
+    tasks are single trials and the CPUs finish together."""
+    sent = []
+
+    class Recorder:
+        @staticmethod
+        def remote(batch):
+            sent.append(len(batch))
+            return len(sent)  # a distinct stand-in for each task's reference
+
+    monkeypatch.setattr("worker.dispatcher.run_trials_task", Recorder)
+    d = Dispatcher(sessions=None, batch_seconds=0.25)  # type: ignore[arg-type] - packing needs no database
+    d._claimed.extend(claimed(64, 1000))  # 3.4 ms each: 218 ms, less than a task's 250
+    d._submit(4)
+    assert sent == [16, 16, 16, 8]  # each a free slot's share (64/4, 48/3, 32/2) or a CPU's (16/2)
+    while d._claimed:  # one slot frees at a time
+        d._in_flight.popitem()
+        d._submit(4)
+    assert sent[4:] == [4, 2, 1, 1] and sum(sent) == 64
 
 
 def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():

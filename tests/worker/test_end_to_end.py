@@ -70,10 +70,10 @@ def test_a_trial_that_raises_is_failed_and_the_rest_goes_on(local_ray, tmp_path,
 
     @ray.remote(max_retries=0)
     def batch_with_a_failing_seed(trials):  # the dispatcher's task, whose trial of seed 1 raises
-        def run(env, algorithm, params, steps, seed, curve_points, workspace):
-            if seed == 1:
+        def run(prepared, claimed, workspace):
+            if claimed.seed == 1:
                 raise ZeroDivisionError("the trial divided by zero")
-            return core.run_trial(env, algorithm, params, steps, seed, curve_points, workspace)
+            return tasks.run_claimed(prepared, claimed, workspace)
 
         return {"outcomes": tasks.run_batch(trials, run), "node_id": "test"}
 
