@@ -80,8 +80,12 @@ class LocalService:
 
 @contextmanager
 def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService]:
-    """A ``LocalService`` on ``db`` with its dispatcher running, for as long as it is open."""
+    """A ``LocalService`` on ``db`` with its dispatcher running, for as long as it is open.  This
+    machine's probe for the estimates is timed first, alone: timed at the first submit, beside the
+    first trials, it held the dispatcher's thread for half a second (compiled code keeps the GIL),
+    and the first trials started 0.7 s after they were claimed."""
     upgrade(db)
+    probe_scale()
     with closing(Store.open(db, pool_size=2)) as store, \
             dispatching(store.writes, lease_seconds, is_sqlite(db)) as dispatcher:
         yield LocalService(store, Settings(db=db, lease_seconds=lease_seconds), dispatcher.nudge)
