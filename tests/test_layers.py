@@ -4,6 +4,8 @@ every module's imports (``import`` statements, those inside functions included) 
 any arrow that runs back or sideways."""
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,3 +79,12 @@ def test_the_walk_sees_an_arrow_back(tmp_path):
     bad.write_text("def f():\n    from service.api.app import create_app\n")
     assert layer("service.store.bad") == "store" and "service.api.app" in imports(bad)
     assert "api" not in MAY_IMPORT["store"]
+
+
+def test_a_ray_worker_process_starts_without_the_database_layer():
+    """What a worker process imports before its first trial (the task's module, and the claimed
+    trials it unpickles) leaves out SQLAlchemy and the queue: they were 0.19 s of every start."""
+    code = ("import sys, worker.tasks, service.store.claims; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'sqlalchemy' or m == 'service.store.queue'))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

@@ -77,7 +77,9 @@ class Dispatcher:
     # predecessor go back to pending at once instead of at the end of their lease
     exclusive: bool = False
     in_flight_per_cpu: float = 2.0  # tasks
-    batch_seconds: float = 0.25  # the estimated work of a task of small trials
+    # the estimated work of a task of small trials: Ray's turn from one task to the next costs
+    # 1-6 ms of a worker's time, which half-second tasks pay half as often as quarter-second ones
+    batch_seconds: float = 0.5
     max_batch: int = 500  # trials in one task at most
     on_result: Callable[[int], None] | None = None
     costs: CostModel = field(default_factory=CostModel)

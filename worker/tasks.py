@@ -17,7 +17,7 @@ import ray
 
 from core.trial import Prepared, TrialResult, prepare, run_prepared
 from core.workspace import Workspace
-from service.store.queue import ClaimedTrial
+from service.store.claims import ClaimedTrial
 
 # system failures (a dead worker process) are retried; an exception in the trial is data
 TASK_RETRIES = 3

@@ -9,7 +9,7 @@ transaction is ``BEGIN IMMEDIATE`` (``service.store.engine``), so one writer at 
 import math
 from collections.abc import Sequence
 from datetime import datetime, timedelta
-from typing import Any, NamedTuple, cast
+from typing import Any, cast
 
 import numpy as np
 from sqlalchemy import (
@@ -33,6 +33,7 @@ from sqlalchemy.orm import Session, aliased
 
 from core.trial import RESULTS_VERSION, TrialResult
 from service.errors import NotFound
+from service.store.claims import ClaimedTrial
 from service.store.models import Config, Sweep, SweepConfig, SweepStatus, SweepTrial, Trial, TrialStatus, utcnow
 from service.store.specs import ExpandedConfig
 
@@ -41,19 +42,6 @@ SEED_CHUNK = 400
 ANALYZE_AFTER = 50_000  # trials enqueued at once after which PostgreSQL's statistics are renewed
 
 _TRIALS = cast(Table, Trial.__table__)
-
-
-class ClaimedTrial(NamedTuple):
-    """A claimed trial with what running it needs (a tuple: a claim builds hundreds at once)."""
-
-    trial_id: int
-    config_id: int
-    seed: int
-    env: str
-    algorithm: str
-    params: dict[str, Any]
-    steps: int
-    curve_points: int
 
 
 def _changed(result: Result[Any]) -> int:

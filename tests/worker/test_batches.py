@@ -10,7 +10,7 @@ import pytest
 
 import core
 from core.costs import PRIOR_PER_STEP, PRIOR_SETUP, CostModel
-from service.store.queue import ClaimedTrial
+from service.store.claims import ClaimedTrial
 from tests.support import serve_in_process, wait_done, wait_until
 from tests.worker.traced import attempts, traced_task
 from worker.dispatcher import Dispatcher
@@ -48,7 +48,7 @@ def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
 
 
 def test_a_long_trial_goes_alone_and_little_work_is_spread_over_every_free_slot(monkeypatch):
-    long = claimed(3, 1_000_000)  # 2 s each, over the batch's 0.25 s
+    long = claimed(3, 1_000_000)  # 2 s each, over the batch's 0.5 s
     assert packed(monkeypatch, long, capacity=4) == [[1], [2], [3]]
     few = claimed(8, 1000)  # 24 ms of work: 2 trials to each free slot, not 8 in one task, and the
     # last slot's share halved (at most a CPU's: of 2 CPUs, with 2 slots each)
@@ -94,7 +94,7 @@ def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():
 @pytest.mark.slow
 def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_ray, tmp_path, monkeypatch):
     db_url = f"sqlite:///{tmp_path / 'batch.db'}"
-    # 400 trials of about 10 ms: tens to a task, of about a quarter of a second each
+    # 400 trials of about 10 ms: tens to a task, of about half a second each
     spec = {"name": "batch", "env": "mountaincar", "algorithm": "ac", "steps": 5_000, "seeds": 100,
             "grid": {"alpha_w": [0.01, 0.03, 0.1, 0.3]}, "curve_points": 10}
     folder = tmp_path / "attempts"

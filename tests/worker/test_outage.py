@@ -20,7 +20,10 @@ from tests.support import TABLES, wait_until
 
 pytestmark = [pytest.mark.ray, pytest.mark.slow]
 
-SPEC = {"name": "outage", "env": "mountaincar", "algorithm": "catv", "steps": 250_000, "seeds": 12,
+# 24 trials of about 0.6 s: 7 s on 2 CPUs, so that a restart of the server (1-3 s) after the first
+# results ends with trials left to store (at 250,000 steps the sweep could end within the restart,
+# and no result could come after it)
+SPEC = {"name": "outage", "env": "mountaincar", "algorithm": "catv", "steps": 500_000, "seeds": 12,
         "grid": {"epsilon": [0.0, 0.1]}, "curve_points": 10}
 PG_VERSION = sorted(os.listdir("/etc/postgresql"))[0] if os.path.isdir("/etc/postgresql") else ""
 
@@ -67,6 +70,7 @@ def test_postgres_restarted_then_stopped_for_30_s_mid_sweep(local_ray, pg_databa
         try:
             pg_ctl("restart")
             done = progress(client, sid)["progress"]["done"]
+            assert done < 24, "the sweep ended within the restart: no result was left to store after it"
             wait_until("results after the restart", lambda: progress(client, sid)["progress"]["done"] > done)
             pg_ctl("stop")
             for path in (f"/sweeps/{sid}", "/health", f"/sweeps/{sid}/results"):
