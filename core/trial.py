@@ -140,7 +140,7 @@ def run_trial(
 ) -> TrialResult:
     """Run one trial; the same inputs give bit-identical results in any process.  Trials run
     one after another may share a ``workspace`` (``core.workspace``): the same results, sooner."""
-    return run_prepared(prepare(env, algorithm, params), steps, seed, curve_points, workspace=workspace)[0]
+    return run_trial_recorded(env, algorithm, params, steps, seed, curve_points, workspace=workspace)[0]
 
 
 def run_trial_recorded(
