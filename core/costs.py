@@ -11,7 +11,10 @@ empty one, from priors measured on the thesis' own configurations on a 2-core ma
 Priors hold for the machine they were measured on: those measured on one 2-core VM (an Intel
 Xeon) estimated a full reproduction on another (an AMD EPYC) 33 % low.  So priors are scaled, by what
 a database's trials measured against them, or by a probe: a short fixed trial, timed here and on
-the priors' machine (``probe_scale``) -- for the estimate of trials that run on this machine.
+the priors' machine (``probe_scale``) -- for the estimate of trials that run on this machine.  A
+probe follows a CPU's speed only roughly: from a Zen 3 to a Zen 5 the probe's trial took 0.48 of
+its time, the thesis' trials 0.34-0.43 by kind, and the estimate was 13-17 % high.  Priors are best
+measured again on the machine that runs the sweeps (``bench/bench_core.py --calibrate-from``).
 """
 
 import statistics
@@ -20,31 +23,31 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
-# seconds per step where nothing of the kind has finished yet: cart pole and mountain car as a
-# full reproduction of the thesis measured them (`bench/bench_core.py --calibrate-from` its
-# database: the CPU time of its 5,220 trials, 2-core AMD EPYC VM, 2026-12-23; `--calibrate`'s
-# seed-0 run of every configuration says 8 % less); pendulum and acrobot from `--calibrate
-# --specs specs/next` (5 configurations of each sweep, one at a time: rougher, likely low)
-PRIOR_PER_STEP = {("cartpole", "ac"): 2.56e-6, ("cartpole", "catv"): 3.64e-6, ("cartpole", "double_ac"): 6.45e-6,
-                  ("mountaincar", "ac"): 2.40e-6, ("mountaincar", "catv"): 2.66e-6,
-                  ("mountaincar", "double_ac"): 2.98e-6,
-                  ("pendulum", "ac"): 2.18e-6, ("pendulum", "catv"): 4.08e-6, ("pendulum", "double_ac"): 4.31e-6,
-                  ("acrobot", "ac"): 6.82e-6, ("acrobot", "catv"): 7.67e-6, ("acrobot", "double_ac"): 12.3e-6,
-                  # the thesis code's agents (dense loops): the CPU time of the 4,039 trials of
-                  # docs/results/thesis-code that kept it (the same VM); thesis_ac on cart pole and
-                  # thesis_double_ac on mountain car, none of which kept it, one run at their defaults
-                  ("cartpole", "thesis_ac"): 30e-6, ("cartpole", "thesis_catv"): 117e-6,
-                  ("cartpole", "thesis_double_ac"): 662e-6, ("mountaincar", "thesis_ac"): 10.8e-6,
-                  ("mountaincar", "thesis_catv"): 24.9e-6, ("mountaincar", "thesis_double_ac"): 129e-6}
+# seconds per step where nothing of the kind has finished yet, on the priors' machine (a 2-core
+# AMD EPYC Zen 5 VM, 2026-12-24): cart pole and mountain car as a full reproduction of the thesis
+# measured them (`bench/bench_core.py --calibrate-from` its database: the CPU time of its 5,220
+# trials; `--calibrate`'s seed-0 run of every configuration says up to 8 % less); pendulum and
+# acrobot from `--calibrate --specs specs/next` (every configuration of each sweep at seed 0)
+PRIOR_PER_STEP = {("cartpole", "ac"): 0.909e-6, ("cartpole", "catv"): 1.44e-6, ("cartpole", "double_ac"): 2.61e-6,
+                  ("mountaincar", "ac"): 0.815e-6, ("mountaincar", "catv"): 1.13e-6,
+                  ("mountaincar", "double_ac"): 1.28e-6,
+                  ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
+                  ("acrobot", "ac"): 2.50e-6, ("acrobot", "catv"): 2.57e-6, ("acrobot", "double_ac"): 3.51e-6,
+                  # the thesis code's agents (dense loops): `--calibrate --quick --specs specs/thesis-code`
+                  # (4 configurations of each sweep at seed 0); thesis_double_ac on mountain car, which no
+                  # sweep runs, the median of 3 runs of 100,000 steps at its defaults
+                  ("cartpole", "thesis_ac"): 12.3e-6, ("cartpole", "thesis_catv"): 35.1e-6,
+                  ("cartpole", "thesis_double_ac"): 152e-6, ("mountaincar", "thesis_ac"): 3.23e-6,
+                  ("mountaincar", "thesis_catv"): 9.71e-6, ("mountaincar", "thesis_double_ac"): 138e-6}
 UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
 # the probe: mountain car's CATV at the thesis' settings (the cost of most of the thesis' work),
-# and its CPU time alone on the priors' machine: the median of 30 probes around the
-# calibrations that day (most 0.103-0.124 s; now and then one of 0.15-0.20, whence the median)
+# and its CPU time alone on the priors' machine: the median of 10 probes, each in a new process
+# as `mlsweep reproduce` times it, around the calibrations that day (0.0518-0.0553 s)
 PROBE = ("mountaincar", "catv", {"alpha_w": 0.01, "alpha_theta": 0.0001, "lambda_w": 0.9375, "lambda_theta": 0.0,
                                  "epsilon": 0.1, "alpha_r": 0.0005}, 50_000)
 PROBE_REPEATS = 5
-PROBE_SECONDS = 0.1105
-PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (about 0.5 ms on cart pole, rounded up)
+PROBE_SECONDS = 0.0524
+PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (0.2-0.3 ms on cart pole in a task; learnt)
 WEIGHT = 0.2  # of the newest trial in the running means
 
 
