@@ -354,11 +354,13 @@ class Progress:
         self.tty = sys.stderr.isatty()
         self.every = every
         self.last: tuple[str, float] | None = None
+        self.drawn = 0  # the longest line redrawn on the terminal, whose end a shorter one blanks
 
-    def show(self, p: dict[str, int], finished: bool) -> None:
-        bar = _bar(p)
+    def show(self, p: dict[str, int], finished: bool, left: str = "") -> None:
+        bar = _bar(p, left)
         if self.tty:
-            print("\r" + bar, end="\n" if finished else "", file=sys.stderr, flush=True)
+            self.drawn = max(self.drawn, len(bar))
+            print("\r" + bar.ljust(self.drawn), end="\n" if finished else "", file=sys.stderr, flush=True)
             return
         now = time.monotonic()
         if finished or self.last is None or (bar != self.last[0] and now - self.last[1] >= self.every):
@@ -366,17 +368,30 @@ class Progress:
             self.last = (bar, now)
 
 
-def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int]) -> list[dict[str, Any]]:
-    """Poll the sweeps, showing their trials' progress summed, until every one has ended."""
+def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int],
+                    refresh: float = 30.0) -> list[dict[str, Any]]:
+    """Poll the sweeps, showing their trials' progress summed, until every one has ended; with
+    the time left, the work not done at the costs the finished trials measured, asked again every
+    ``refresh`` seconds: a machine's speed drifts (25-30 % within half an hour on a shared VM of
+    ours), and the estimate printed before the run cannot know it."""
     progress = Progress()
+    left, asked = "", -refresh
     while True:
         sweeps = [client.sweep(i) for i in sweep_ids]
         total = {k: sum(s["progress"][k] for s in sweeps) for k in sweeps[0]["progress"]}
         finished = all(s["status"] in ("done", "failed", "cancelled") for s in sweeps)
-        progress.show(total, finished)
+        if not finished and time.monotonic() - asked >= refresh:
+            left, asked = _left(client.work(sweep_ids)), time.monotonic()
+        progress.show(total, finished, "" if finished else left)
         if finished:
             return sweeps
         time.sleep(1.0)
+
+
+def _left(estimate: dict[str, Any]) -> str:
+    """The work not done on this machine's CPUs, as the progress bar shows it."""
+    cpus = os.cpu_count() or 1
+    return f"~{_duration(estimate['estimated_seconds'] / cpus)} left on {cpus} CPUs" if estimate["to_run"] else ""
 
 
 def _work(estimate: dict[str, Any]) -> str:
@@ -392,12 +407,12 @@ def _duration(seconds: float) -> str:
             else f"{seconds:.0f} s")
 
 
-def _bar(p: dict[str, int], width: int = 30) -> str:
+def _bar(p: dict[str, int], left: str = "", width: int = 30) -> str:
     finished = p["done"] + p["failed"] + p["cancelled"]
     filled = int(width * finished / max(1, p["total"]))
     other = f", {p['pending_other_version']} of another results version" if p.get("pending_other_version") else ""
     return (f"[{'#' * filled}{'.' * (width - filled)}] {finished}/{p['total']} "
-            f"(running {p['running']}, failed {p['failed']}{other})")
+            f"(running {p['running']}, failed {p['failed']}{other}{', ' + left if left else ''})")
 
 
 def cmd_submit(args: argparse.Namespace) -> int:

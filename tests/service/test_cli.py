@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from service.cli.main import THESIS_SPECS, Progress, _interruptible, main, spec_files
+from service.cli.main import THESIS_SPECS, Progress, _interruptible, main, spec_files, wait_for_sweeps
 
 
 def counts(done: int, total: int = 4) -> dict[str, int]:
@@ -73,3 +73,30 @@ def test_every_error_is_one_line_and_its_exit_code(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "did not answer" in err and "Traceback" not in err
     assert main(["status", "1", "--url", "http://127.0.0.1:9"]) == 1
+
+
+def test_waiting_shows_the_time_left_asked_again_every_interval(capsys, monkeypatch):
+    """The progress line carries the work not done over this machine's CPUs, as the service
+    estimates it from the trials that finished: asked once every interval, not every poll."""
+    clock = [0.0]
+    monkeypatch.setattr("service.cli.main.time.monotonic", lambda: clock[0])
+    monkeypatch.setattr("service.cli.main.time.sleep", lambda s: clock.__setitem__(0, clock[0] + 20.0))
+    monkeypatch.setattr("service.cli.main.os.cpu_count", lambda: 2)
+    done = iter([0, 1, 2, 3, 4])
+    asked = []
+
+    class Service:
+        def sweep(self, sweep_id):  # noqa: ANN001, ANN202 - the client's
+            n = next(done)
+            return {"status": "done" if n == 4 else "running", "progress": counts(n)}
+
+        def work(self, sweep_ids):  # noqa: ANN001, ANN202 - the client's
+            asked.append(clock[0])
+            return {"sweeps": sweep_ids, "to_run": 4 - len(asked), "estimated_seconds": 240.0 / len(asked)}
+
+    wait_for_sweeps(Service(), [1], refresh=30.0)
+    lines = capsys.readouterr().err.splitlines()
+    assert asked == [0.0, 40.0]  # at the start, then at the first poll 30 s on
+    assert lines[0].endswith("(running 0, failed 0, ~2.0 min left on 2 CPUs)")
+    assert lines[-1].endswith("4/4 (running 0, failed 0)")  # when it ends, nothing left to say
+    assert any(line.endswith("~1.0 min left on 2 CPUs)") for line in lines)
