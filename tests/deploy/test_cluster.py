@@ -15,8 +15,10 @@ import httpx
 import pytest
 from sqlalchemy import text
 
+from core.costs import PRIOR_PER_STEP
 from service.store.engine import make_engine
 from tests.support import TABLES, free_port, wait_for_line
+from worker.dispatcher import Dispatcher
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
 ROOT = Path(__file__).resolve().parents[2]
@@ -98,9 +100,13 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, cluster
                     break
             except httpx.HTTPError:
                 time.sleep(0.5)
-        # 32 trials of about half a second: enough left to run after both nodes have finished some,
-        # the second is stopped and 2 s have passed (16 once all ended by then, in a loaded full run)
-        spec = {"name": "cluster", "env": "mountaincar", "algorithm": "catv", "steps": 150_000, "seeds": 16,
+        # 32 trials, each estimated at 1.2 batches: a trial then goes alone in its task and a dispatcher
+        # holds one per task slot, so neither can take the whole sweep before the other claims (at
+        # a third of a batch each, one held 16 and once ran all 32 while the other was slow to
+        # poll); enough left to run after both nodes have finished some, the second is stopped and
+        # 2 s have passed (16 once all ended by then, in a loaded full run)
+        steps = int(1.2 * Dispatcher.batch_seconds / PRIOR_PER_STEP["mountaincar", "catv"])
+        spec = {"name": "cluster", "env": "mountaincar", "algorithm": "catv", "steps": steps, "seeds": 16,
                 "grid": {"epsilon": [0.0, 0.1]}, "curve_points": 10}
         sid = httpx.post(url + "/sweeps", json=spec).json()["id"]
 
