@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
-from core.costs import PROBE, PROBE_SECONDS, CostModel, probe_seconds, trial_cpu_seconds  # noqa: E402
+from core.costs import PROBE, CostModel, host_cpu, machine_priors, probe_seconds, trial_cpu_seconds  # noqa: E402
 from service.store.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
@@ -121,9 +121,11 @@ def speeds(args: argparse.Namespace) -> None:
     print()
 
 
-def calibrate_from(db: str) -> None:
+def calibrate_from(db: str, probes: int = 10) -> None:
     """The cost per step of every trial a database holds, per environment and algorithm: the
-    priors as a full reproduction measured them (all its configurations and seeds, run as they run)."""
+    priors as a full reproduction measured them (all its configurations and seeds, run as they run);
+    and the probe's time here, the median of ``probes``, each in a new process as `mlsweep
+    reproduce` times it (run it on the machine that ran the reproduction, with nothing else running)."""
     from service.store.costs import observed
     from service.store.engine import Store
 
@@ -133,9 +135,14 @@ def calibrate_from(db: str) -> None:
             measured = observed(session, recent=10**9)
     finally:
         store.close()
-    print(f"per-step costs of the trials of {db} (core.costs.PRIOR_PER_STEP):")
-    for (env, algorithm), (seconds, steps) in sorted(measured.items()):
-        print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.3g},")
+    code = "from core.costs import probe_seconds; print(probe_seconds())"
+    times = [float(subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True,
+                                  text=True).stdout) for _ in range(probes)]
+    print(f"per-step costs of the trials of {db}, and the probe's time in {probes} new processes"
+          f" ({min(times):.4f}-{max(times):.4f} s): core.costs.PRIORS[{host_cpu()!r}]")
+    print("Priors({" + ", ".join(f"({env!r}, {algorithm!r}): {seconds / steps:.3g}"
+                                 for (env, algorithm), (seconds, steps) in sorted(measured.items()))
+          + f"}}, probe_seconds={statistics.median(times):.4f})")
 
 
 def warm(kinds: list[tuple[str, str]]) -> None:
@@ -174,7 +181,7 @@ def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
             seen.update(c.hash for c in configs)
             rows.append((name, spec, trials, seconds))
     probes.append(probe_seconds())
-    priors, scaled = CostModel(), CostModel(prior_scale=statistics.median(probes) / PROBE_SECONDS)
+    priors, scaled = CostModel(), CostModel(prior_scale=statistics.median(probes) / machine_priors().probe_seconds)
     print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled by this machine's"
           f" probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep or 'all'} of each sweep's"
           f" configurations run at full length, {cpus} at a time (CPU seconds)")
@@ -193,12 +200,12 @@ def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
           f" ({total_scaled / 3600 / cpus:.2f} h on {cpus} CPUs); sampled {total / 3600:.2f} core-hours"
           f" ({total / 3600 / cpus:.2f} h on {cpus} CPUs; goal: 40 min)")
     print(f"the probe ({PROBE[0]} {PROBE[1]}, {PROBE[3]:,} steps), before each sweep and after the last: "
-          + ", ".join(f"{p:.4f}" for p in probes) + f" s (core.costs.PROBE_SECONDS: {PROBE_SECONDS})")
+          + ", ".join(f"{p:.4f}" for p in probes) + f" s (the {host_cpu()} priors': {machine_priors().probe_seconds})")
     if calibrate:
-        print("per-step costs the sampled trials measured (core.costs.PRIOR_PER_STEP), and the probes' median:")
+        print(f"per-step costs of the sampled trials, the probes' median (core.costs.PRIORS[{host_cpu()!r}]):")
         for (env, algorithm), (seconds, steps) in sorted(measured.items()):
             print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.2e},")
-        print(f"  PROBE_SECONDS = {statistics.median(probes):.4f}")
+        print(f"  probe_seconds={statistics.median(probes):.4f}")
 
 
 if __name__ == "__main__":

@@ -6,49 +6,84 @@ plus a cost per step that depends on the environment and the algorithm -- and on
 agent learns, which no table knows in advance: so both are learnt from the trials that
 finish (an exponentially weighted mean, quick to follow a sweep whose agents speed up or
 slow down), starting from what the database's finished trials measured (``from_observed``) or, on an
-empty one, from priors measured on the thesis' own configurations on a 2-core machine of ours.
+empty one, from priors measured on the thesis' own configurations on 2-core machines of ours.
 
-Priors hold for the machine they were measured on: those measured on one 2-core VM (an Intel
-Xeon) estimated a full reproduction on another (an AMD EPYC) 33 % low.  So priors are scaled, by what
-a database's trials measured against them, or by a probe: a short fixed trial, timed here and on
-the priors' machine (``probe_scale``) -- for the estimate of trials that run on this machine.  A
-probe follows a CPU's speed only roughly: from a Zen 3 to a Zen 5 the probe's trial took 0.48 of
-its time, the thesis' trials 0.34-0.43 by kind, and the estimate was 13-17 % high.  Priors are best
-measured again on the machine that runs the sweeps (``bench/bench_core.py --calibrate-from``).
+Priors hold for the kind of CPU they were measured on, and not by one factor: on a Zen 3 the
+thesis' trials took 1.70-2.27 times their time on a Zen 5 by kind (cart pole's double actor-critic
+least, mountain car's AC most).  So each kind of CPU the sweeps have run on has priors of its own
+(``PRIORS``, by the name of the CPU numba compiles for), measured there by ``bench/bench_core.py
+--calibrate-from`` a full reproduction; any other CPU takes the default ones.  Machines of one kind
+differ in speed too (a VM's host, its load), so the priors are scaled, by a probe -- a short fixed
+trial timed here against its time where they were measured (``probe_scale``) -- for trials that run
+on this machine, or else by what a database's trials measured against them.
 """
 
+import os
 import statistics
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
-from typing import Any
+from typing import Any, NamedTuple
 
-# seconds per step where nothing of the kind has finished yet, on the priors' machine (a 2-core
-# AMD EPYC Zen 5 VM, 2026-12-24): cart pole and mountain car as a full reproduction of the thesis
-# measured them (`bench/bench_core.py --calibrate-from` its database: the CPU time of its 5,220
-# trials; `--calibrate`'s seed-0 run of every configuration says up to 8 % less); pendulum and
-# acrobot from `--calibrate --specs specs/next` (every configuration of each sweep at seed 0)
-PRIOR_PER_STEP = {("cartpole", "ac"): 0.909e-6, ("cartpole", "catv"): 1.44e-6, ("cartpole", "double_ac"): 2.61e-6,
-                  ("mountaincar", "ac"): 0.815e-6, ("mountaincar", "catv"): 1.13e-6,
-                  ("mountaincar", "double_ac"): 1.28e-6,
-                  ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
-                  ("acrobot", "ac"): 2.50e-6, ("acrobot", "catv"): 2.57e-6, ("acrobot", "double_ac"): 3.51e-6,
-                  # the thesis code's agents (dense loops): `--calibrate --quick --specs specs/thesis-code`
-                  # (4 configurations of each sweep at seed 0); thesis_double_ac on mountain car, which no
-                  # sweep runs, the median of 3 runs of 100,000 steps at its defaults
-                  ("cartpole", "thesis_ac"): 12.3e-6, ("cartpole", "thesis_catv"): 35.1e-6,
-                  ("cartpole", "thesis_double_ac"): 152e-6, ("mountaincar", "thesis_ac"): 3.23e-6,
-                  ("mountaincar", "thesis_catv"): 9.71e-6, ("mountaincar", "thesis_double_ac"): 138e-6}
+
+class Priors(NamedTuple):
+    """What trials cost on one kind of CPU where none of their kind has finished yet: seconds per
+    step by environment and algorithm, and the probe's CPU time alone (``PROBE``)."""
+
+    per_step: Mapping[tuple[str, str], float]
+    probe_seconds: float
+
+
+# A 2-core AMD EPYC Zen 5 VM, 2026-12-24: cart pole and mountain car as a full reproduction of the
+# thesis measured them (`bench/bench_core.py --calibrate-from` its database: the CPU time of its
+# 5,220 trials; `--calibrate`'s seed-0 run of every configuration says up to 8 % less); pendulum and
+# acrobot from `--calibrate --specs specs/next` (every configuration of each sweep at seed 0); the
+# thesis code's agents (dense loops) from `--calibrate --quick --specs specs/thesis-code` (4
+# configurations of each sweep at seed 0), thesis_double_ac on mountain car, which no sweep runs,
+# the median of 3 runs of 100,000 steps at its defaults; the probe, the median of 10, each in a new
+# process as `mlsweep reproduce` times it, around the calibrations that day (0.0518-0.0553 s)
+ZEN5 = Priors({("cartpole", "ac"): 0.909e-6, ("cartpole", "catv"): 1.44e-6, ("cartpole", "double_ac"): 2.61e-6,
+               ("mountaincar", "ac"): 0.815e-6, ("mountaincar", "catv"): 1.13e-6, ("mountaincar", "double_ac"): 1.28e-6,
+               ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
+               ("acrobot", "ac"): 2.50e-6, ("acrobot", "catv"): 2.57e-6, ("acrobot", "double_ac"): 3.51e-6,
+               ("cartpole", "thesis_ac"): 12.3e-6, ("cartpole", "thesis_catv"): 35.1e-6,
+               ("cartpole", "thesis_double_ac"): 152e-6, ("mountaincar", "thesis_ac"): 3.23e-6,
+               ("mountaincar", "thesis_catv"): 9.71e-6, ("mountaincar", "thesis_double_ac"): 138e-6},
+              probe_seconds=0.0524)
+# A 2-core AMD EPYC Zen 3 VM, 2026-12-24, the same ways: cart pole and mountain car from a full
+# reproduction (its 5,220 trials took 1.70-2.27 of their Zen 5 priors by kind, 2.06 in all), the
+# others at seed 0; the probe the median of 10 in new processes (0.0952-0.1063 s)
+ZEN3 = Priors({("cartpole", "ac"): 2.02e-6, ("cartpole", "catv"): 3.07e-6, ("cartpole", "double_ac"): 4.43e-6,
+               ("mountaincar", "ac"): 1.85e-6, ("mountaincar", "catv"): 2.31e-6, ("mountaincar", "double_ac"): 2.59e-6,
+               ("pendulum", "ac"): 2.31e-6, ("pendulum", "catv"): 3.13e-6, ("pendulum", "double_ac"): 4.82e-6,
+               ("acrobot", "ac"): 5.44e-6, ("acrobot", "catv"): 5.45e-6, ("acrobot", "double_ac"): 8.01e-6,
+               ("cartpole", "thesis_ac"): 30.8e-6, ("cartpole", "thesis_catv"): 97.7e-6,
+               ("cartpole", "thesis_double_ac"): 330e-6, ("mountaincar", "thesis_ac"): 6.13e-6,
+               ("mountaincar", "thesis_catv"): 21.5e-6, ("mountaincar", "thesis_double_ac"): 281e-6},
+              probe_seconds=0.0989)
+# by the name of the CPU that numba compiles the kernels for (LLVM's)
+PRIORS = {"znver5": ZEN5, "znver3": ZEN3}
+DEFAULT_PRIORS = ZEN5  # on any other CPU, scaled by the probe
 UNKNOWN_PER_STEP = 10e-6  # a plug-in environment's, until one of its trials finishes
-# the probe: mountain car's CATV at the thesis' settings (the cost of most of the thesis' work),
-# and its CPU time alone on the priors' machine: the median of 10 probes, each in a new process
-# as `mlsweep reproduce` times it, around the calibrations that day (0.0518-0.0553 s)
+# the probe: mountain car's CATV at the thesis' settings (the cost of most of the thesis' work)
 PROBE = ("mountaincar", "catv", {"alpha_w": 0.01, "alpha_theta": 0.0001, "lambda_w": 0.9375, "lambda_theta": 0.0,
                                  "epsilon": 0.1, "alpha_r": 0.0005}, 50_000)
 PROBE_REPEATS = 5
-PROBE_SECONDS = 0.0524
 PRIOR_SETUP = 1e-3  # seconds a trial costs besides its steps (0.2-0.3 ms on cart pole in a task; learnt)
 WEIGHT = 0.2  # of the newest trial in the running means
+
+
+def host_cpu() -> str:
+    """The CPU the kernels are compiled for, by LLVM's name (numba's NUMBA_CPU_NAME where it is set)."""
+    import llvmlite.binding as llvm
+
+    return os.environ.get("NUMBA_CPU_NAME") or llvm.get_host_cpu_name()
+
+
+@cache
+def machine_priors(cpu: str | None = None) -> Priors:
+    """The priors of ``cpu``'s kind (this machine's by default), the default ones for a CPU of no known kind."""
+    return PRIORS.get(cpu if cpu is not None else host_cpu(), DEFAULT_PRIORS)
 
 
 @dataclass
@@ -56,6 +91,7 @@ class CostModel:
     per_step: dict[tuple[str, str], float] = field(default_factory=dict)
     setup: float = PRIOR_SETUP
     prior_scale: float = 1.0  # this machine's time for a step over the priors' machine's
+    priors: Mapping[tuple[str, str], float] = field(default_factory=lambda: machine_priors().per_step)
 
     @classmethod
     def from_observed(cls, observed: Mapping[tuple[str, str], tuple[float, int]],
@@ -63,19 +99,20 @@ class CostModel:
         """A model that starts from measured (seconds, steps) per environment and algorithm; the
         priors of the others scaled by ``prior_scale`` or, without one, as the measured kinds
         that have priors ran against theirs."""
-        per_step = {k: seconds / steps for k, (seconds, steps) in observed.items() if steps > 0}
+        model = cls(per_step={k: seconds / steps for k, (seconds, steps) in observed.items() if steps > 0})
         if prior_scale is None:
-            known = [(seconds, steps * PRIOR_PER_STEP[k]) for k, (seconds, steps) in observed.items()
-                     if k in PRIOR_PER_STEP and steps > 0]
+            known = [(seconds, steps * model.priors[k]) for k, (seconds, steps) in observed.items()
+                     if k in model.priors and steps > 0]
             expected = sum(e for _, e in known)
             prior_scale = sum(s for s, _ in known) / expected if expected > 0 else 1.0
-        return cls(per_step=per_step, prior_scale=prior_scale)
+        model.prior_scale = prior_scale
+        return model
 
     def estimate(self, env: str, algorithm: str, steps: int) -> float:
         """Seconds the trial is expected to take in a task."""
         key = (env, algorithm)
         rate = self.per_step[key] if key in self.per_step else \
-            self.prior_scale * PRIOR_PER_STEP.get(key, UNKNOWN_PER_STEP)
+            self.prior_scale * self.priors.get(key, UNKNOWN_PER_STEP)
         return self.setup + steps * rate
 
     def observe(self, env: str, algorithm: str, steps: int, kernel_seconds: float, setup_seconds: float) -> None:
@@ -111,4 +148,4 @@ def probe_seconds() -> float:
 @cache
 def probe_scale() -> float:
     """How much longer than on the priors' machine a step takes here (once a process: ~0.5 s)."""
-    return probe_seconds() / PROBE_SECONDS
+    return probe_seconds() / machine_priors().probe_seconds

@@ -15,10 +15,12 @@ import httpx
 import pytest
 from sqlalchemy import text
 
-from core.costs import PRIOR_PER_STEP
+from core.costs import machine_priors
 from service.store.engine import make_engine
 from tests.support import TABLES, free_port, wait_for_line
 from worker.dispatcher import Dispatcher
+
+PRIORS = machine_priors().per_step  # this machine's, as the service's estimates use them
 
 pytestmark = [pytest.mark.ray, pytest.mark.postgres, pytest.mark.slow]
 ROOT = Path(__file__).resolve().parents[2]
@@ -105,7 +107,7 @@ def test_sweep_on_a_two_node_cluster_survives_losing_a_node(pg_database, cluster
         # a third of a batch each, one held 16 and once ran all 32 while the other was slow to
         # poll); enough left to run after both nodes have finished some, the second is stopped and
         # 2 s have passed (16 once all ended by then, in a loaded full run)
-        steps = int(1.2 * Dispatcher.batch_seconds / PRIOR_PER_STEP["mountaincar", "catv"])
+        steps = int(1.2 * Dispatcher.batch_seconds / PRIORS["mountaincar", "catv"])
         spec = {"name": "cluster", "env": "mountaincar", "algorithm": "catv", "steps": steps, "seeds": 16,
                 "grid": {"epsilon": [0.0, 0.1]}, "curve_points": 10}
         sid = httpx.post(url + "/sweeps", json=spec).json()["id"]

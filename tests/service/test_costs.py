@@ -6,12 +6,14 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from core.costs import PRIOR_PER_STEP, PRIOR_SETUP
+from core.costs import PRIOR_SETUP, CostModel, machine_priors
 from core.trial import TrialResult
 from service.api.app import create_app
 from service.settings import Settings
 from service.store import queue
 from service.store.engine import session_scope
+
+PRIORS = machine_priors().per_step  # this machine's, as the service's estimates use them
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
@@ -39,7 +41,7 @@ def finish(client, seconds: float, cpu_seconds: float | None = None) -> int:
 def test_on_an_empty_database_the_estimate_is_the_priors(client):
     created = client.post("/sweeps", json=SPEC).json()
     assert (created["n_trials"], created["to_run"]) == (6, 6)
-    assert created["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1000 * PRIOR_PER_STEP[
+    assert created["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1000 * PRIORS[
         ("mountaincar", "catv")]))
 
 
@@ -85,9 +87,9 @@ def test_priors_of_kinds_not_yet_measured_scale_as_the_measured_ran(client):
     """On a machine twice as slow as the priors', a mountain car sweep's trials measure twice their
     prior: a cart pole sweep (no trial of it finished) is then estimated at twice its prior too."""
     client.post("/sweeps", json=SPEC)
-    assert finish(client, seconds=2 * 1000 * PRIOR_PER_STEP[("mountaincar", "catv")]) == 6
+    assert finish(client, seconds=2 * 1000 * PRIORS[("mountaincar", "catv")]) == 6
     other = client.post("/sweeps", json={**SPEC, "env": "cartpole"}).json()
-    assert other["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 2 * 1000 * PRIOR_PER_STEP[
+    assert other["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 2 * 1000 * PRIORS[
         ("cartpole", "catv")]))
 
 
@@ -107,7 +109,7 @@ def test_a_local_estimate_scales_the_priors_by_this_machines_probe(tmp_path, mon
     try:
         service = LocalService(store, Settings(db=db))
         created = service.submit(SPEC)
-        assert created["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1.5 * 1000 * PRIOR_PER_STEP[
+        assert created["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1.5 * 1000 * PRIORS[
             ("mountaincar", "catv")]))
         assert service.work([created["id"]])["estimated_seconds"] == created["estimated_seconds"]
         assert len(probes) == 2
@@ -124,7 +126,7 @@ def test_a_local_estimate_scales_the_priors_by_this_machines_probe(tmp_path, mon
 def test_the_probe_is_the_median_cpu_time_of_its_trial_here(monkeypatch):
     """Timings are not asserted (a shared machine): the probe runs its declared trial, a short one
     first to load it, and takes the median CPU time of the timed runs; the scale is that over
-    PROBE_SECONDS."""
+    this machine's priors' probe time."""
     from core import costs
 
     calls, times = [], iter([9.0, 0.3, 0.1, 0.5, 0.2, 0.4])
@@ -137,18 +139,33 @@ def test_the_probe_is_the_median_cpu_time_of_its_trial_here(monkeypatch):
     assert costs.probe_seconds() == 0.3  # the median of the 5 timed runs, not the first
     env, algorithm, params, steps = costs.PROBE
     assert calls == [(env, algorithm, params, 10)] + [(env, algorithm, params, steps)] * costs.PROBE_REPEATS
-    monkeypatch.setattr(costs, "probe_seconds", lambda: 2 * costs.PROBE_SECONDS)
+    monkeypatch.setattr(costs, "probe_seconds", lambda: 2 * costs.machine_priors().probe_seconds)
     assert costs.probe_scale.__wrapped__() == pytest.approx(2.0)
+
+
+def test_the_priors_are_those_of_this_machines_kind_of_cpu(monkeypatch):
+    """A kernel's code and speed differ by CPU, and by kind of trial differently: a kind of CPU
+    measured has priors of its own, for every kind of trial the others have; any other CPU the
+    default ones (scaled by its probe)."""
+    from core import costs
+
+    assert all(p.per_step.keys() == costs.DEFAULT_PRIORS.per_step.keys() for p in costs.PRIORS.values())
+    assert costs.machine_priors("znver3") is costs.PRIORS["znver3"] is not costs.PRIORS["znver5"]
+    assert costs.machine_priors("a-cpu-not-measured") is costs.DEFAULT_PRIORS
+    assert costs.machine_priors() is costs.PRIORS.get(costs.host_cpu(), costs.DEFAULT_PRIORS)
+    assert CostModel().priors is CostModel.from_observed({}).priors is costs.machine_priors().per_step
+    monkeypatch.setenv("NUMBA_CPU_NAME", "generic")  # numba's: what the kernels are compiled for
+    assert costs.host_cpu() == "generic"
 
 
 def test_a_service_whose_trials_run_here_scales_the_priors_by_its_probe(client):
     client.app.state.prior_scale = lambda: None  # not measured yet: the priors as they are
     first = client.post("/sweeps", json=SPEC).json()
-    assert first["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1000 * PRIOR_PER_STEP[
+    assert first["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 1000 * PRIORS[
         ("mountaincar", "catv")]))
     client.app.state.prior_scale = lambda: 2.0
     again = client.post("/sweeps", json={**SPEC, "steps": 2000}).json()
-    assert again["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 2 * 2000 * PRIOR_PER_STEP[
+    assert again["estimated_seconds"] == pytest.approx(6 * (PRIOR_SETUP + 2 * 2000 * PRIORS[
         ("mountaincar", "catv")]))
     work = client.get("/work", params={"sweeps": str(first["id"])}).json()
     assert work["estimated_seconds"] == pytest.approx(2 * first["estimated_seconds"] - 6 * PRIOR_SETUP)

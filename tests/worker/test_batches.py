@@ -9,11 +9,13 @@ import threading
 import pytest
 
 import core
-from core.costs import PRIOR_PER_STEP, PRIOR_SETUP, CostModel
+from core.costs import PRIOR_SETUP, CostModel, machine_priors
 from service.store.claims import ClaimedTrial
 from tests.support import serve_in_process, wait_done, wait_until
 from tests.worker.traced import attempts, traced_task
 from worker.dispatcher import Dispatcher
+
+PRIORS = machine_priors().per_step  # this machine's, as the service's estimates use them
 
 
 def claimed(n: int, steps: int, first: int = 1) -> list[ClaimedTrial]:
@@ -38,7 +40,7 @@ def packed(monkeypatch, trials: list[ClaimedTrial], capacity: int, **options) ->
 
 
 def test_tiny_trials_share_tasks_of_about_the_batch_work(monkeypatch):
-    per_trial = PRIOR_SETUP + 100 * PRIOR_PER_STEP[("mountaincar", "ac")]
+    per_trial = PRIOR_SETUP + 100 * PRIORS[("mountaincar", "ac")]
     batches = packed(monkeypatch, claimed(3000, 100), capacity=4, batch_seconds=0.5)
     assert len(batches) == 4
     assert all(len(b) == int(0.5 / per_trial) or len(b) == int(0.5 / per_trial) + 1 for b in batches), \
@@ -81,13 +83,13 @@ def test_tasks_shrink_by_halves_as_the_claimed_work_runs_out(monkeypatch):
 def test_the_cost_of_a_kind_of_trial_is_learnt_from_those_that_finish():
     costs = CostModel()
     prior = costs.estimate("pendulum", "catv", 1000)
-    assert prior == pytest.approx(PRIOR_SETUP + 1000 * PRIOR_PER_STEP[("pendulum", "catv")])
+    assert prior == pytest.approx(PRIOR_SETUP + 1000 * PRIORS[("pendulum", "catv")])
     costs.observe("pendulum", "catv", 1000, kernel_seconds=0.05, setup_seconds=0.01)
     assert costs.per_step[("pendulum", "catv")] == pytest.approx(5e-5)  # the first is taken as it is
     for _ in range(40):
         costs.observe("pendulum", "catv", 1000, kernel_seconds=0.01, setup_seconds=0.001)
     assert costs.estimate("pendulum", "catv", 1000) == pytest.approx(0.011, rel=0.01)
-    assert costs.estimate("cartpole", "ac", 10) == pytest.approx(costs.setup + 10 * PRIOR_PER_STEP[("cartpole", "ac")])
+    assert costs.estimate("cartpole", "ac", 10) == pytest.approx(costs.setup + 10 * PRIORS[("cartpole", "ac")])
 
 
 @pytest.mark.ray
