@@ -273,22 +273,32 @@ def class_sum(w, k, features, start, end):
 @inlined
 def moved_committed_values(group, history, start, n_singles, m, values, out):
     """out = committed values at the new state, from ``values`` at the old one, whose
-    features differ by the logged run of m changes from ``start`` (w unchanged)."""
+    features differ by the logged run of m changes from ``start`` (w unchanged).
+
+    Two learners at a time: each learner's sum is a chain of dependent additions, and two
+    chains side by side take the time of one (each still adds its terms in the same order)."""
     w, cw, ev_old, ev_new = group.w, group.cw, history.ev_old, history.ev_new
     # runs as views from 0: numba tests a signed index for Python's a[-1], not one from range(n)
     singles_old, singles_new = ev_old[start:start + n_singles], ev_new[start:start + n_singles]
     pairs_old, pairs_new = ev_old[start + n_singles:start + m], ev_new[start + n_singles:start + m]
-    for k in range(w.shape[1]):
-        total = moved_sum(w[:, k], singles_old, singles_new, cw[k, 1], values[k])
-        out[k] = moved_sum(w[:, k], pairs_old, pairs_new, cw[k, 2], total)
+    n = w.shape[1]
+    for a in range(0, n, 2):
+        b = min(a + 1, n - 1)  # the last learner of an odd number is summed twice, alike
+        total_a, total_b = moved_sums(w, a, b, singles_old, singles_new, cw[a, 1], cw[b, 1], values[a], values[b])
+        total_a, total_b = moved_sums(w, a, b, pairs_old, pairs_new, cw[a, 2], cw[b, 2], total_a, total_b)
+        out[a] = total_a
+        out[b] = total_b
 
 
 @inlined
-def moved_sum(w_k, old, new, weight, total):
-    """``total`` plus one learner's change of value over the changes old -> new of one class."""
+def moved_sums(w, a, b, old, new, weight_a, weight_b, total_a, total_b):
+    """Learners a's and b's ``total`` plus their change of value over the changes old -> new
+    of one class."""
     for q in range(old.shape[0]):
-        total += weight * (w_k[new[q]] - w_k[old[q]])
-    return total
+        o, f = old[q], new[q]
+        total_a += weight_a * (w[f, a] - w[o, a])
+        total_b += weight_b * (w[f, b] - w[o, b])
+    return total_a, total_b
 
 
 @inlined
