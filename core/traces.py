@@ -328,8 +328,11 @@ def add_pending(group, last, out):
 def pending_sum(g, c, overlap, total):
     """``total`` plus one learner's sum of c_j g_j x(s_j).x(s) over a run of slots."""
     for i in range(g.shape[0]):
-        if g[i] != 0.0:
-            total += c[i] * g[i] * overlap[i]
+        # a select, not a branch (which type a step chose is a coin's toss to the predictor):
+        # + 0.0 leaves every total as it is, none being -0.0 (``commit_group``), and the
+        # product is dropped where g is 0, c possibly inf there
+        term = c[i] * g[i] * overlap[i]
+        total += term if g[i] != 0.0 else 0.0
     return total
 
 

@@ -43,9 +43,9 @@ def test_an_edit_of_an_inlined_callee_alone_is_compiled_afresh(tmp_path):
     assert Path(where).parent == copy
     traces = copy / "traces.py"
     source = traces.read_text()
-    pending = "total += c[i] * g[i] * overlap[i]"
+    pending = "term = c[i] * g[i] * overlap[i]"
     assert pending in source
-    traces.write_text(source.replace(pending, "total += 2.0 * c[i] * g[i] * overlap[i]"))
+    traces.write_text(source.replace(pending, "term = 2.0 * c[i] * g[i] * overlap[i]"))
     assert trial()[1] != before
     traces.write_text(source)
     assert trial()[1] == before
