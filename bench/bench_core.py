@@ -22,6 +22,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -140,9 +141,14 @@ def calibrate_from(db: str, probes: int = 10) -> None:
                                   text=True).stdout) for _ in range(probes)]
     print(f"per-step costs of the trials of {db}, and the probe's time in {probes} new processes"
           f" ({min(times):.4f}-{max(times):.4f} s): core.costs.PRIORS[{host_cpu()!r}]")
-    print("Priors({" + ", ".join(f"({env!r}, {algorithm!r}): {seconds / steps:.3g}"
-                                 for (env, algorithm), (seconds, steps) in sorted(measured.items()))
-          + f"}}, probe_seconds={statistics.median(times):.4f})")
+    print(priors_literal(measured, statistics.median(times)))
+
+
+def priors_literal(measured: Mapping[tuple[str, str], Sequence[float]], probe: float) -> str:
+    """``core.costs.Priors(...)`` of measured (seconds, steps) by kind and a probe time, to paste."""
+    return ("Priors({" + ", ".join(f"({env!r}, {algorithm!r}): {seconds / steps:.3g}"
+                                   for (env, algorithm), (seconds, steps) in sorted(measured.items()))
+            + f"}}, probe_seconds={probe:.4f})")
 
 
 def warm(kinds: list[tuple[str, str]]) -> None:
@@ -203,9 +209,7 @@ def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
           + ", ".join(f"{p:.4f}" for p in probes) + f" s (the {host_cpu()} priors': {machine_priors().probe_seconds})")
     if calibrate:
         print(f"per-step costs of the sampled trials, the probes' median (core.costs.PRIORS[{host_cpu()!r}]):")
-        for (env, algorithm), (seconds, steps) in sorted(measured.items()):
-            print(f"  ({env!r}, {algorithm!r}): {seconds / steps:.2e},")
-        print(f"  probe_seconds={statistics.median(probes):.4f}")
+        print(priors_literal(measured, statistics.median(probes)))
 
 
 if __name__ == "__main__":
