@@ -93,6 +93,9 @@ class Dispatcher:
     _last_try: float = 0.0
     _capacity: tuple[int, float] | None = None  # (capacity, when it was looked up)
     _last_estimate: float | None = None  # of the last trial claimed
+    # when a claim last found fewer pending trials than it asked for (monotonic): none are asked
+    # for again until a nudge or a poll later (a query per finished task, for nothing, otherwise)
+    _drained_at: float | None = None
     _stopping: threading.Event = field(default_factory=threading.Event)
     _nudged: threading.Event = field(default_factory=threading.Event)  # ends an idle wait early
 
@@ -154,11 +157,12 @@ class Dispatcher:
                 last_requeue = now
             held = len(self._claimed) + sum(len(batch) for batch in self._in_flight.values())
             wanted = self._wanted(capacity)
-            if held < wanted and self._down_since is None:
+            if held < wanted and self._down_since is None and self._claim_due(now):
                 self._with_database(functools.partial(self._claim, min(MAX_CLAIM, wanted - held)))
             if not self._in_flight and not self._claimed:
                 self._nudged.wait(self.poll_seconds if self._down_since is None else OUTAGE_RETRY_SECONDS)
                 self._nudged.clear()
+                self._drained_at = None  # the poll: ask again
 
     def _with_database(self, work: Callable[[], None]) -> bool:
         """Run ``work`` (its own transaction); a database that cannot answer is logged once
@@ -187,10 +191,18 @@ class Dispatcher:
         with session_scope(self.sessions) as session:
             queue.requeue_expired(session=session)
 
+    def _claim_due(self, now: float) -> bool:
+        """Whether to ask for pending trials: unless the last claim drained the queue, less than
+        ``poll_seconds`` ago and with no nudge since (a nudge is taken here)."""
+        nudged = self._nudged.is_set()
+        self._nudged.clear()
+        return nudged or self._drained_at is None or now - self._drained_at >= self.poll_seconds
+
     def _claim(self, limit: int) -> None:
         with session_scope(self.sessions) as session:
             claimed = queue.claim_pending_trials(
                 session=session, worker=self.name, limit=limit, lease_seconds=self.lease_seconds)
+        self._drained_at = time.monotonic() if len(claimed) < limit else None
         self._claimed.extend(claimed)
         if claimed:
             self._last_estimate = self._estimate(claimed[-1])

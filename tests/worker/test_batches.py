@@ -2,9 +2,11 @@
 recording exactly-once: a worker process killed in the middle of a batch loses no trial of
 it and stores none twice."""
 
+import contextlib
 import os
 import signal
 import threading
+import time
 
 import pytest
 
@@ -121,6 +123,24 @@ def test_a_worker_killed_mid_batch_loses_nothing_and_stores_nothing_twice(local_
         if t["trial_id"] in victims:
             local = core.run_trial("mountaincar", "ac", t["params"], 5_000, t["seed"], 10)
             assert (local.total_return, local.events) == (t["total_return"], t["events"])
+
+
+def test_a_drained_queue_is_asked_again_after_a_poll_or_a_nudge(monkeypatch):
+    """A claim that finds fewer pending trials than it asked for drained the queue: the
+    dispatcher does not ask again at every finished task (a query each, for nothing), but a
+    poll later, or at once when a submit nudges it."""
+    monkeypatch.setattr("worker.dispatcher.queue.claim_pending_trials", lambda **_: claimed(1, 100))
+    monkeypatch.setattr("worker.dispatcher.session_scope", lambda _: contextlib.nullcontext(None))
+    d = Dispatcher(sessions=None, poll_seconds=0.5)  # type: ignore[arg-type] - the queue is faked
+    assert d._claim_due(time.monotonic())
+    d._claim(1)  # as many as asked for: maybe more are pending
+    assert d._claim_due(time.monotonic())
+    d._claim(10)  # fewer
+    assert not d._claim_due(time.monotonic())
+    assert d._claim_due(time.monotonic() + 0.5)
+    d.nudge()
+    assert d._claim_due(time.monotonic())
+    assert not d._claim_due(time.monotonic())  # the nudge is taken once
 
 
 def test_a_submit_wakes_an_idle_dispatcher_in_the_same_process(local_ray, tmp_path):
