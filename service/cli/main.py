@@ -443,7 +443,7 @@ def _varying(configs: list[dict[str, Any]]) -> list[str]:
     return [n for n in names if len({json.dumps(c["params"].get(n)) for c in configs}) > 1]
 
 
-def print_results(client: Client, sweep_id: int, alpha: float) -> None:
+def print_results(client: "Client | LocalService", sweep_id: int, alpha: float) -> None:
     configs = client.results(sweep_id)
     varying = _varying(configs)
     head = ["config"] + varying + ["n", "mean", "se", "events"]
