@@ -1,11 +1,12 @@
 """``run_trial`` of design §4: one configuration, one seed, one compiled loop."""
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, TypeVar
 
 import numpy as np
+from numba.core import event as numba_events
 
 from core.agents import Agent, run_agent, run_agent_in_process
 from core.envs import SHARED, environment
@@ -177,22 +178,54 @@ def run_prepared(p: Prepared, steps: int, seed: int, curve_points: int = 100, re
     agent_rng, env_rng = trial_streams(seed)
     actions = np.zeros((steps if record else 0, 2))
     kernel = run_agent if p.env in SHARED else run_agent_in_process
-    start, cpu = time.perf_counter(), time.thread_time()
     try:
-        total, events, curve = kernel(p.agent, p.constants, coder, learners.history, learners.critics,
-                                      learners.actors, learners.tables.written, steps, curve_points, agent_rng,
-                                      env_rng, actions)
+        (total, events, curve), seconds, cpu = timed(lambda: kernel(
+            p.agent, p.constants, coder, learners.history, learners.critics, learners.actors,
+            learners.tables.written, steps, curve_points, agent_rng, env_rng, actions))
     finally:
-        seconds, cpu = time.perf_counter() - start, time.thread_time() - cpu
         if workspace is not None:
             workspace.give_back(learners.tables)
     return TrialResult(float(total), int(events), curve, steps, seconds, cpu), actions
+
+
+T = TypeVar("T")
+
+
+class Compiling(numba_events.Listener):
+    """The wall and CPU time numba holds its compiler's lock, the outermost hold of nested ones."""
+
+    def __init__(self) -> None:
+        self.depth, self.seconds, self.cpu_seconds = 0, 0.0, 0.0
+        self._since = (0.0, 0.0)
+
+    def on_start(self, event: numba_events.Event) -> None:
+        if self.depth == 0:
+            self._since = (time.perf_counter(), time.thread_time())
+        self.depth += 1
+
+    def on_end(self, event: numba_events.Event) -> None:
+        self.depth -= 1
+        if self.depth == 0:
+            self.seconds += time.perf_counter() - self._since[0]
+            self.cpu_seconds += time.thread_time() - self._since[1]
+
+
+def timed(steps: Callable[[], T]) -> tuple[T, float, float]:
+    """``steps()``, and the wall and CPU seconds it took less numba's compiling meanwhile: a
+    process's first trial of a kind compiles its loop or loads it from the cache (10-30 s, 0.4 s),
+    no part of what the trial costs (typing its arguments the first time, 20-30 ms, still counts)."""
+    compiling = Compiling()
+    start, cpu = time.perf_counter(), time.thread_time()
+    with numba_events.install_listener("numba:compiler_lock", compiling):
+        out = steps()
+    seconds, cpu = time.perf_counter() - start, time.thread_time() - cpu
+    return out, seconds - compiling.seconds, cpu - compiling.cpu_seconds
 
 
 def _thesis_trial(env: str, algorithm: str, r: Mapping[str, Any], steps: int, seed: int, curve_points: int,
                   record: bool) -> tuple[TrialResult, np.ndarray]:
     """A trial of the thesis code's own agents (``core.thesis_code``): its streams are
     std::mt19937(seed), as the code's were."""
-    start, cpu = time.perf_counter(), time.thread_time()
-    total, events, curve, actions = code_trial(env, algorithm, r, steps, seed, curve_points, record)
-    return TrialResult(total, events, curve, steps, time.perf_counter() - start, time.thread_time() - cpu), actions
+    (total, events, curve, actions), seconds, cpu = timed(
+        lambda: code_trial(env, algorithm, r, steps, seed, curve_points, record))
+    return TrialResult(total, events, curve, steps, seconds, cpu), actions

@@ -53,6 +53,58 @@ def test_a_trial_keeps_the_cpu_time_of_its_steps_beside_their_wall_time(algorith
     assert 0 < r.cpu_seconds <= r.seconds * 1.05 + 0.01  # a thread's CPU time cannot outrun its wall time
 
 
+class Clock:
+    """``time.perf_counter`` and ``time.thread_time`` that move only when told to."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def perf_counter(self) -> float:
+        return self.now
+
+    thread_time = perf_counter
+
+
+def test_numbas_compiling_is_no_part_of_a_trials_time(monkeypatch):
+    from numba.core.compiler_lock import global_compiler_lock
+
+    import core.trial
+
+    clock = Clock()
+    monkeypatch.setattr(core.trial, "time", clock)
+
+    def steps() -> str:
+        clock.now += 1.0
+        with global_compiler_lock:  # as numba holds it to compile a loop or load it from the cache
+            clock.now += 10.0
+            with global_compiler_lock:  # and again inside (it is re-entrant): counted once
+                clock.now += 5.0
+        clock.now += 2.0
+        return "out"
+
+    assert core.trial.timed(steps) == ("out", 3.0, 3.0)
+
+
+FIRST_TRIAL = """
+import json, time
+from numba.core import event
+import core
+with event.install_recorder("numba:compiler_lock") as held:
+    start = time.perf_counter()
+    r = core.run_trial("cartpole", "ac", None, 100, 0, 10)
+    whole = time.perf_counter() - start
+print(json.dumps([len(held.buffer), whole, r.seconds]))
+"""
+
+
+def test_a_process_first_trial_leaves_out_the_loading_of_its_loop():
+    core.run_trial("cartpole", "ac", None, 100, 0, 10)  # compiled and cached here, if it was not yet
+    done = subprocess.run([sys.executable, "-c", FIRST_TRIAL], capture_output=True, text=True, check=True)
+    events, whole, seconds = json.loads(done.stdout)
+    assert events >= 2  # a new process takes numba's lock to load the cached loop: what ``timed`` leaves out
+    assert 0 < seconds < whole
+
+
 @pytest.mark.parametrize(
     ("env", "algorithm", "params", "name"),
     [
