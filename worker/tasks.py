@@ -8,14 +8,14 @@ results are recorded once whatever runs twice (``service.store.queue.record_resu
 """
 
 import os
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import ray
 
-from core.trial import Prepared, TrialResult, prepare, run_prepared
+from core.trial import Prepared, TrialResult, prepare, run_prepared, timed
 from core.workspace import Workspace
 from service.store.claims import ClaimedTrial
 
@@ -31,7 +31,7 @@ class Outcome:
     trial_id: int
     result: TrialResult | None  # None: the trial raised
     error: str | None
-    wall_seconds: float  # the trial's whole time in the task
+    wall_seconds: float  # the trial's whole time in the task, numba's compiling left out (core.trial.timed)
 
 
 def run_claimed(p: Prepared, c: ClaimedTrial, workspace: Workspace) -> TrialResult:
@@ -48,16 +48,20 @@ def run_batch(trials: Sequence[ClaimedTrial],
     workspace = Workspace()
     prepared: dict[int, Prepared] = {}
     for c in trials:
-        start = time.perf_counter()
-        try:
-            if c.config_id not in prepared:
-                prepared[c.config_id] = prepare(c.env, c.algorithm, c.params)
-            result: TrialResult | None = run(prepared[c.config_id], c, workspace)
-            error = None
-        except Exception as e:  # noqa: BLE001 - the trial's own failure is its outcome
-            result, error = None, f"{type(e).__name__}: {e}"
-        out.append(Outcome(c.trial_id, result, error, time.perf_counter() - start))
+        (result, error), wall, _ = timed(partial(_run_one, c, prepared, workspace, run))
+        out.append(Outcome(c.trial_id, result, error, wall))
     return out
+
+
+def _run_one(c: ClaimedTrial, prepared: dict[int, Prepared], workspace: Workspace,
+             run: Callable[[Prepared, ClaimedTrial, Workspace], TrialResult]) -> tuple[TrialResult | None, str | None]:
+    """A trial's result, or its error; its configuration prepared here if the batch has not yet."""
+    try:
+        if c.config_id not in prepared:
+            prepared[c.config_id] = prepare(c.env, c.algorithm, c.params)
+        return run(prepared[c.config_id], c, workspace), None
+    except Exception as e:  # noqa: BLE001 - the trial's own failure is its outcome
+        return None, f"{type(e).__name__}: {e}"
 
 
 def lower_priority() -> None:
