@@ -12,6 +12,7 @@ ends (``requeue_expired``).
 """
 
 import functools
+import gc
 import logging
 import os
 import signal
@@ -60,6 +61,16 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> bool:
     if sigterm is not None:
         signal.signal(signal.SIGTERM, sigterm)
     return True
+
+
+def settle_heap() -> None:
+    """Collect once, and leave what survives out of every later collection (``gc.freeze``): the
+    objects a dispatcher's process made to start (its modules, Ray's, an app's: about 200,000)
+    live as long as it does, and each full collection walked them all, 100-200 ms with the GIL
+    held, every few seconds of a sweep of small trials (bench/bench_service.py: a cp-trace sweep
+    that one fell in took 1.12-1.14 times its trials' time instead of 1.06-1.07)."""
+    gc.collect()
+    gc.freeze()
 
 
 def stop_ray() -> None:
@@ -136,6 +147,7 @@ class Dispatcher:
         While the database cannot be reached, trials in flight go on and their results are
         kept (``_unrecorded``) until it answers again; nothing new is claimed meanwhile.
         """
+        settle_heap()
         last_renew = last_requeue = time.monotonic()
         if not self.costs.per_step:  # start from what this database's finished trials measured
             self._with_database(self._learn_costs)

@@ -3,6 +3,7 @@ recording exactly-once: a worker process killed in the middle of a batch loses n
 it and stores none twice."""
 
 import contextlib
+import gc
 import os
 import signal
 import threading
@@ -175,3 +176,14 @@ def test_a_submit_wakes_an_idle_dispatcher_in_the_same_process(local_ray, tmp_pa
         thread.join(timeout=10)
         store.close()
     assert not thread.thread.is_alive()  # join's nudge ended the minute-long idle wait at once
+
+
+def test_a_dispatcher_leaves_its_processs_start_up_out_of_every_later_collection():
+    """The objects a dispatcher's process made before it runs (its modules, Ray's: about 200,000)
+    are frozen out of the garbage collector, whose full collections walked them all otherwise."""
+    gc.unfreeze()
+    assert gc.get_freeze_count() == 0
+    d = Dispatcher(sessions=None, costs=CostModel(per_step={("cartpole", "ac"): 1e-6}))  # type: ignore[arg-type]
+    d.stop()  # run() returns before its first claim
+    d.run()
+    assert gc.get_freeze_count() > 10_000
