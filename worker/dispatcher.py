@@ -66,9 +66,8 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> bool:
 def settle_heap() -> None:
     """Collect once, and leave what survives out of every later collection (``gc.freeze``): the
     objects a dispatcher's process made to start (its modules, Ray's, an app's: about 200,000)
-    live as long as it does, and each full collection walked them all, 100-200 ms with the GIL
-    held, every few seconds of a sweep of small trials (bench/bench_service.py: a cp-trace sweep
-    that one fell in took 1.12-1.14 times its trials' time instead of 1.06-1.07)."""
+    live as long as it does, and each full collection walked them all: 100-200 ms with the GIL
+    held, in which nothing is stored or sent (2-9 ms after the freeze)."""
     gc.collect()
     gc.freeze()
 
