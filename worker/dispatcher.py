@@ -12,7 +12,6 @@ ends (``requeue_expired``).
 """
 
 import functools
-import gc
 import logging
 import os
 import signal
@@ -29,6 +28,7 @@ from ray.exceptions import RayTaskError
 from sqlalchemy.orm import Session, sessionmaker
 
 from core.costs import CostModel
+from service.heap import settle_heap
 from service.store import queue
 from service.store.costs import model as measured_costs
 from service.store.engine import DATABASE_ERRORS, session_scope
@@ -61,15 +61,6 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> bool:
     if sigterm is not None:
         signal.signal(signal.SIGTERM, sigterm)
     return True
-
-
-def settle_heap() -> None:
-    """Collect once, and leave what survives out of every later collection (``gc.freeze``): the
-    objects a dispatcher's process made to start (its modules, Ray's, an app's: about 200,000)
-    live as long as it does, and each full collection walked them all: 100-200 ms with the GIL
-    held, in which nothing is stored or sent (2-9 ms after the freeze)."""
-    gc.collect()
-    gc.freeze()
 
 
 def stop_ray() -> None:

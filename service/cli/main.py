@@ -99,6 +99,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
     from service.api.app import create_app
+    from service.heap import settle_heap
 
     settings = _settings(args)
     exposed = not settings.api_token and not is_loopback(args.host)
@@ -112,7 +113,13 @@ def cmd_serve(args: argparse.Namespace) -> int:
         print(f"mlsweep serve: listening on {args.host} without a token (--allow-unauthenticated): anyone who "
               "can reach it can submit and cancel sweeps", file=sys.stderr, flush=True)
     on_start, on_stop = (None, None) if args.no_dispatcher else dispatcher_process_hooks(settings, args.ray_address)
-    app = create_app(settings, on_start=on_start, on_stop=on_stop)
+
+    def started(app: "FastAPI") -> None:
+        if on_start:
+            on_start(app)
+        settle_heap()  # readers' requests wait out every full collection otherwise
+
+    app = create_app(settings, on_start=started, on_stop=on_stop)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0
 
