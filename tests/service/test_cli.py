@@ -100,3 +100,23 @@ def test_waiting_shows_the_time_left_asked_again_every_interval(capsys, monkeypa
     assert lines[0].endswith("(running 0, failed 0, ~2.0 min left on 2 CPUs)")
     assert lines[-1].endswith("4/4 (running 0, failed 0)")  # when it ends, nothing left to say
     assert any(line.endswith("~1.0 min left on 2 CPUs)") for line in lines)
+
+
+def test_serve_freezes_its_start_up_out_of_the_garbage_collector(tmp_path, monkeypatch):
+    """`mlsweep serve` leaves the objects of its start out of every later collection, whose full
+    walks of them held every request up otherwise (``service.heap.settle_heap``)."""
+    import gc
+
+    from fastapi.testclient import TestClient
+
+    from service.store.migrate import upgrade
+
+    served = []
+    monkeypatch.setattr("uvicorn.run", lambda app, **_: served.append(app))
+    db = f"sqlite:///{tmp_path / 'serve.db'}"
+    upgrade(db)
+    assert main(["serve", "--db", db, "--no-dispatcher"]) == 0
+    gc.unfreeze()
+    with TestClient(served[0]) as client:  # the app starts: its lifespan's start runs
+        assert client.get("/health").status_code == 200
+        assert gc.get_freeze_count() > 10_000
