@@ -1,5 +1,6 @@
 """End-to-end throughput of the embedded service: 1,000 tiny trials (beside Ray Tune's grid
-search running the same trials), and the cp-trace sweep.
+search running the same trials), and the cp-trace sweep (beside its trials sent to Ray by the
+dispatcher's own batching with no service and no database around it).
 
     .venv/bin/python bench/bench_service.py [--repeat N] [--skip-cp-trace] [--skip-tune] [--tune-defaults]
 
@@ -10,7 +11,9 @@ and a fresh SQLite database, as `mlsweep serve` does.  The peer needs the ``benc
 and (``--tune-defaults``: 0.5 trials/s, half an hour) with its defaults; its figures print
 beside ours, with their ratio. Each of our measurements is repeated ``--repeat`` times on new
 trials (the grid moved by a hair each time: a stored trial is never run again) and the
-median printed.
+median printed.  Each cp-trace sweep is followed by the same trials on bare Ray, as the dispatcher
+packs and collects them but with nothing claimed, leased or stored: the ratio no service around
+these trials could beat, printed beside the service's.
 """
 
 import argparse
@@ -26,8 +29,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fastapi.testclient import TestClient  # noqa: E402
 
+from core.costs import CostModel  # noqa: E402
 from service.cli.main import embedded_service  # noqa: E402
-from worker.dispatcher import start_ray  # noqa: E402
+from service.store.claims import ClaimedTrial  # noqa: E402
+from service.store.specs import SweepSpec, expand  # noqa: E402
+from worker.dispatcher import Dispatcher, start_ray  # noqa: E402
 
 TINY = {"name": "tiny", "env": "cartpole", "algorithm": "ac", "steps": 100, "seeds": 100,
         "grid": {"alpha_r": [0.01 * (i + 1) for i in range(10)]}, "curve_points": 10}
@@ -47,6 +53,28 @@ def run(client: TestClient, spec: dict) -> tuple[float, list[dict]]:
         time.sleep(1.0)
     wall = datetime.fromisoformat(sweep["finished_at"]).timestamp() - start
     return wall, client.get(f"/sweeps/{sid}/trials").json()["trials"]
+
+
+def bare_ray(spec: dict, trials: list[dict]) -> tuple[float, float]:
+    """Wall seconds of the sweep's trials on bare Ray as the dispatcher batches and collects them
+    (in the service's order, at the cost per step ``trials`` measured), with no database -- the
+    path around the trials that is Ray's and the batching's alone -- and their seconds' sum."""
+    configs, seeds = expand(SweepSpec.model_validate(spec), max_trials=10**9)
+    claimed = [ClaimedTrial(i * len(seeds) + j, i, seed, c.env, c.algorithm, c.params, c.steps, c.curve_points)
+               for i, c in enumerate(configs) for j, seed in enumerate(seeds)]
+    steps = sum(c.steps for c in claimed)
+    costs = CostModel(per_step={(spec["env"], spec["algorithm"]): sum(t["seconds"] for t in trials) / steps})
+    dispatcher = Dispatcher(sessions=None, costs=costs)  # type: ignore[arg-type] - nothing is claimed or stored
+    capacity = dispatcher.capacity()
+    dispatcher._claimed.extend(claimed)
+    start, busy, done = time.perf_counter(), 0.0, 0
+    while done < len(claimed):
+        dispatcher._submit(capacity)
+        for _, out, error in dispatcher._wait(timeout=1.0):
+            assert out is not None, error
+            busy += out["result"].seconds
+            done += 1
+    return time.perf_counter() - start, busy
 
 
 def tune_trial(config: dict) -> dict:
@@ -105,7 +133,7 @@ def main() -> None:
             print(f"mlsweep, 1,000 trials of 100 steps: median {statistics.median(walls):6.2f} s wall of "
                   f"{args.repeat} ({', '.join(f'{w:.2f}' for w in walls)}), {ours:6.0f} trials/s (goal >= 1,000)")
             if not args.skip_cp_trace:
-                ratios = []
+                ratios, bare = [], []
                 for k in range(args.repeat):
                     service_cpu = time.process_time()  # this process: the API, the dispatcher, Ray's driver
                     wall, trials = run(client, moved(CP_TRACE, k))
@@ -113,10 +141,13 @@ def main() -> None:
                     busy = sum(t["seconds"] for t in trials)
                     trial_cpu = sum(t["cpu_seconds"] or t["seconds"] for t in trials)
                     ratios.append(wall / (busy / cpus))
+                    bare_wall, bare_busy = bare_ray(moved(CP_TRACE, k), trials)
+                    bare.append(bare_wall / (bare_busy / cpus))
                     print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = "
-                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}  (trials' CPU {trial_cpu / busy:.0%} of"
-                          f" their seconds; the service's process {service_cpu:.2f} CPU-s)")
-                print(f"cp-trace ratio, median of {args.repeat}: {statistics.median(ratios):.3f} (goal <= 1.05)")
+                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}, on bare Ray {bare[-1]:.3f}  (trials' CPU"
+                          f" {trial_cpu / busy:.0%} of their seconds; the service's process {service_cpu:.2f} CPU-s)")
+                print(f"cp-trace ratio, median of {args.repeat}: {statistics.median(ratios):.3f} (goal <= 1.05); "
+                      f"the same trials on bare Ray, batched as the dispatcher does: {statistics.median(bare):.3f}")
         if not args.skip_tune:
             for reuse in (True, False) if args.tune_defaults else (True,):
                 wall = run_tune(f"{tmp}/tune-{reuse}", reuse)
