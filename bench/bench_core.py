@@ -9,7 +9,7 @@ the default parameters would underestimate it). The priors are set from that mea
 ``--calibrate`` prints them, per environment and algorithm, over every sampled configuration.
 
     .venv/bin/python bench/bench_core.py [--quick] [--estimate-only] [--calibrate] [--specs specs/next]
-    .venv/bin/python bench/bench_core.py --calibrate-from REPORT/mlsweep.db    # after mlsweep reproduce
+    .venv/bin/python bench/bench_core.py --calibrate-from REPORT/mlsweep.db --probe S   # after mlsweep reproduce
 
 Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
 """
@@ -81,9 +81,11 @@ def main() -> None:
     parser.add_argument("--specs", type=Path, default=SPECS, help=f"the sweeps to estimate (default {SPECS})")
     parser.add_argument("--calibrate-from", metavar="DB", help="print the priors a finished reproduction's database"
                         " (its trials' CPU time) measured, and stop")
+    parser.add_argument("--probe", type=float, metavar="S", help="with --calibrate-from: the probe's seconds that"
+                        " mlsweep reproduce printed at the start of that run (else 10 probes are timed now)")
     args = parser.parse_args()
     if args.calibrate_from:
-        return calibrate_from(args.calibrate_from)
+        return calibrate_from(args.calibrate_from, args.probe)
     if not args.estimate_only:
         speeds(args)
     estimate(args.specs, 4 if args.quick else None, args.calibrate)
@@ -122,11 +124,13 @@ def speeds(args: argparse.Namespace) -> None:
     print()
 
 
-def calibrate_from(db: str, probes: int = 10) -> None:
+def calibrate_from(db: str, start_probe: float | None = None, probes: int = 10) -> None:
     """The cost per step of every trial a database holds, per environment and algorithm: the
     priors as a full reproduction measured them (all its configurations and seeds, run as they run);
-    and the probe's time here, the median of ``probes``, each in a new process as `mlsweep
-    reproduce` times it (run it on the machine that ran the reproduction, with nothing else running)."""
+    and the probe's time: ``start_probe``, the one `mlsweep reproduce` timed before that run and
+    printed -- the estimates scale the priors by such a probe, which reads faster on a machine that
+    has idled than the machine then runs -- or else the median of ``probes`` timed now, each in a new
+    process (on the machine that ran the reproduction, with nothing else running)."""
     from service.store.costs import observed
     from service.store.engine import Store
 
@@ -136,12 +140,15 @@ def calibrate_from(db: str, probes: int = 10) -> None:
             measured = observed(session, recent=10**9)
     finally:
         store.close()
-    code = "from core.costs import probe_seconds; print(probe_seconds())"
-    times = [float(subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True,
-                                  text=True).stdout) for _ in range(probes)]
-    print(f"per-step costs of the trials of {db}, and the probe's time in {probes} new processes"
-          f" ({min(times):.4f}-{max(times):.4f} s): core.costs.PRIORS[{host_cpu()!r}]")
-    print(priors_literal(measured, statistics.median(times)))
+    probe, source = start_probe, "the probe timed before them"
+    if probe is None:
+        code = "from core.costs import probe_seconds; print(probe_seconds())"
+        times = [float(subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True,
+                                      text=True).stdout) for _ in range(probes)]
+        probe, source = statistics.median(times), \
+            f"the probe's time in {probes} new processes ({min(times):.4f}-{max(times):.4f} s)"
+    print(f"per-step costs of the trials of {db}, and {source}: core.costs.PRIORS[{host_cpu()!r}]")
+    print(priors_literal(measured, probe))
 
 
 def priors_literal(measured: Mapping[tuple[str, str], Sequence[float]], probe: float) -> str:

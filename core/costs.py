@@ -12,10 +12,11 @@ Priors hold for the kind of CPU they were measured on, and not by one factor: on
 thesis' trials took 1.70-2.27 times their time on a Zen 5 by kind (cart pole's double actor-critic
 least, mountain car's AC most).  So each kind of CPU the sweeps have run on has priors of its own
 (``PRIORS``, by the name of the CPU numba compiles for), measured there by ``bench/bench_core.py
---calibrate-from`` a full reproduction; any other CPU takes the default ones.  Machines of one kind
-differ in speed too (a VM's host, its load), so the priors are scaled, by a probe -- a short fixed
-trial timed here against its time where they were measured (``probe_scale``) -- for trials that run
-on this machine, or else by what a database's trials measured against them.
+--calibrate-from`` a full reproduction against the probe it started with; any other CPU takes the
+default ones.  Machines of one kind differ in speed too (a VM's host, its load), so the priors are
+scaled, by a probe -- a short fixed trial timed here against its time where they were measured
+(``probe_scale``) -- for trials that run on this machine, or else by what a database's trials
+measured against them.
 """
 
 import os
@@ -34,16 +35,21 @@ class Priors(NamedTuple):
     probe_seconds: float
 
 
-# A 2-core AMD EPYC Zen 5 VM, 2026-12-24: cart pole and mountain car as a full reproduction of the
-# thesis measured them (`bench/bench_core.py --calibrate-from` its database: the CPU time of its
-# 5,220 trials; `--calibrate`'s seed-0 run of every configuration says up to 8 % less); pendulum and
-# acrobot from `--calibrate --specs specs/next` (every configuration of each sweep at seed 0); the
-# thesis code's agents (dense loops) from `--calibrate --quick --specs specs/thesis-code` (4
-# configurations of each sweep at seed 0), thesis_double_ac on mountain car, which no sweep runs,
-# the median of 3 runs of 100,000 steps at its defaults; the probe, the median of 10, each in a new
-# process as `mlsweep reproduce` times it, around the calibrations that day (0.0518-0.0553 s)
-ZEN5 = Priors({("cartpole", "ac"): 0.909e-6, ("cartpole", "catv"): 1.44e-6, ("cartpole", "double_ac"): 2.61e-6,
-               ("mountaincar", "ac"): 0.815e-6, ("mountaincar", "catv"): 1.13e-6, ("mountaincar", "double_ac"): 1.28e-6,
+# A 2-core AMD EPYC Zen 5 VM. Cart pole and mountain car as two full reproductions of the thesis
+# measured them on 2026-12-25 (`bench/bench_core.py --calibrate-from` their databases: the CPU time of
+# 5,220 trials each), each run's costs brought to the probe's 0.0524 s by the probe `mlsweep
+# reproduce` had timed at its start (0.0649 and 0.0631 s), and the two averaged: a probe timed at
+# the start, on a machine that had idled, reads faster than the machine then runs (probes timed in
+# new processes after those runs read 1.35-1.61 times 0.0524, 1.21-1.24 at their starts), so priors
+# set against probes timed after a run, as before, estimated full reproductions 13-19 % low. From
+# 2026-12-24, the same machine kind: pendulum and acrobot from `--calibrate --specs specs/next`
+# (every configuration of each sweep at seed 0); the thesis code's agents (dense loops) from
+# `--calibrate --quick --specs specs/thesis-code` (4 configurations of each sweep at seed 0),
+# thesis_double_ac on mountain car, which no sweep runs, the median of 3 runs of 100,000 steps at its
+# defaults; the probe, the median of 10, each in a new process as `mlsweep reproduce` times it, around
+# the calibrations that day (0.0518-0.0553 s)
+ZEN5 = Priors({("cartpole", "ac"): 1.32e-6, ("cartpole", "catv"): 1.86e-6, ("cartpole", "double_ac"): 2.34e-6,
+               ("mountaincar", "ac"): 1.20e-6, ("mountaincar", "catv"): 1.19e-6, ("mountaincar", "double_ac"): 1.38e-6,
                ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
                ("acrobot", "ac"): 2.50e-6, ("acrobot", "catv"): 2.57e-6, ("acrobot", "double_ac"): 3.51e-6,
                ("cartpole", "thesis_ac"): 12.3e-6, ("cartpole", "thesis_catv"): 35.1e-6,

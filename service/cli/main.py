@@ -258,6 +258,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
             client = Client(args.url)
         else:  # the store and a dispatcher in this process, on SQLite in the output folder
             client = stack.enter_context(local_service(f"sqlite:///{out / 'mlsweep.db'}"))
+            print(f"this machine's probe: {_probe()}", file=sys.stderr)
         submitted = {}
         for i in ids:
             spec = scaled(json.loads(specs[i].read_text()), args.seeds, args.steps_scale)
@@ -393,6 +394,14 @@ def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int],
         if finished:
             return sweeps
         time.sleep(1.0)
+
+
+def _probe() -> str:
+    """The probe the estimates were scaled by, as ``bench_core.py --calibrate-from DB --probe`` takes it."""
+    from core.costs import host_cpu, machine_priors, probe_scale
+
+    scale = probe_scale()
+    return f"{scale * machine_priors().probe_seconds:.4f} s, {scale:.2f} times the {host_cpu()} priors' machine"
 
 
 def _left(estimate: dict[str, Any]) -> str:

@@ -19,10 +19,13 @@ from service.cli.main import main
 pytestmark = pytest.mark.ray
 
 
-def test_tiny_reproduction_writes_the_report(tmp_path, local_ray):
+def test_tiny_reproduction_writes_the_report(tmp_path, local_ray, capsys):
     out = tmp_path / "report"
     ids = ["cp-trace", "cp-low-step-clipped", "cp-single", "mc-trace", "mc-low-step-clipped", "mc-single"]
     assert main(["reproduce", *ids, "--seeds", "3", "--steps-scale", "0.01", "--out", str(out)]) == 0
+    # the probe the estimates were scaled by, for bench_core.py --calibrate-from DB --probe
+    assert re.search(r"^this machine's probe: 0\.\d{4} s, \d+\.\d\d times the \S+ priors' machine$",
+                     capsys.readouterr().err, re.MULTILINE)
     text = (out / "README.md").read_text()
     for key in ids:
         assert f"## {key}:" in text and f"![{key}]({key}-sensitivity.png)" in text
