@@ -75,8 +75,8 @@ def test_migrate_serve_and_reproduce_from_the_wheel(installed, tmp_path):
     finally:
         os.killpg(serve.pid, signal.SIGTERM)
         serve.wait(60)
-    # mountain car's CATV, the kernel the machine's probe compiles first: the wheel's sources are
-    # new to numba's cache, and the workers load that one instead of compiling another
+    # mountain car's CATV, the kernel the machine's probe (core.costs.PROBE) compiles first: the
+    # wheel's sources are new to numba's cache, and the workers load that one instead of compiling another
     out = run(mlsweep, "reproduce", "mc-trace", "--seeds", "2", "--steps-scale", "0.01", "--out", tmp_path / "r",
               cwd=tmp_path, env=env)
     assert "report:" in out and (tmp_path / "r" / "README.md").read_text().count("mc-trace") > 0
