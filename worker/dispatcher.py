@@ -32,7 +32,7 @@ from service.heap import settle_heap
 from service.store import queue
 from service.store.costs import model as measured_costs
 from service.store.engine import DATABASE_ERRORS, session_scope
-from worker.tasks import run_trials_task
+from worker.tasks import run_trials_task, warm_up_task
 
 log = logging.getLogger("mlsweep.dispatcher")
 OUTAGE_RETRY_SECONDS = 1.0  # how often a database that does not answer is tried again
@@ -58,6 +58,10 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> bool:
         ray.init(address=address, **kwargs)
     else:  # a new local instance, even where `ray start` left a cluster behind on this machine
         ray.init(address="local", num_cpus=num_cpus, **kwargs)
+        # its worker processes start with their first task: started now, they are ready
+        # when the first trials come (not waited for; their outcome is not needed)
+        for _ in range(int(ray.cluster_resources().get("CPU", 0))):
+            warm_up_task.remote()
     if sigterm is not None:
         signal.signal(signal.SIGTERM, sigterm)
     return True

@@ -1,4 +1,4 @@
-"""The Ray task that runs a batch of trials (the one place trials meet Ray).
+"""The Ray task that runs a batch of trials (the one place trials meet Ray), and a new worker's warm-up.
 
 Small trials cost more to send, schedule and record than to run, so the dispatcher packs
 them into one task of about a fixed amount of work (``core.costs``); a long trial goes
@@ -13,8 +13,10 @@ from dataclasses import dataclass
 from functools import partial
 from typing import Any
 
+import numpy as np
 import ray
 
+from core.envs import step
 from core.trial import Prepared, TrialResult, prepare, run_prepared, timed
 from core.workspace import Workspace
 from service.store.claims import ClaimedTrial
@@ -22,7 +24,8 @@ from service.store.claims import ClaimedTrial
 # system failures (a dead worker process) are retried; an exception in the trial is data
 TASK_RETRIES = 3
 # trials are batch work: where they share a machine with the service, its requests come
-# first (a CPU left idle by the service is still the trials'); nice 10 of 19
+# first (a CPU left idle by the service is still the trials'). Ray starts its workers at
+# nice 15 (its worker_niceness), which is left so; a cluster set below 10 is brought to 10
 TRIAL_NICENESS = 10
 
 
@@ -74,3 +77,12 @@ def lower_priority() -> None:
 def run_trials_task(trials: list[ClaimedTrial]) -> dict[str, Any]:
     lower_priority()
     return {"outcomes": run_batch(trials), "node_id": ray.get_runtime_context().get_node_id()}
+
+
+@ray.remote(max_retries=0)
+def warm_up_task() -> None:
+    """What a new worker process would otherwise do before its first trial computes, about a
+    second: import this module (Ray does, to run this), and numba's first compiled call, which
+    loads numba's own implementations of NumPy (0.3-0.5 s) before the kernel it calls."""
+    lower_priority()
+    step("cartpole", np.zeros(4), 0.0)

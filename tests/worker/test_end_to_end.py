@@ -4,6 +4,7 @@ import contextlib
 import os
 import signal
 import subprocess
+import sys
 
 import httpx
 import numpy as np
@@ -128,6 +129,32 @@ def test_the_services_dispatcher_starts_once_after_the_machine_probe(tmp_path):
         with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, signal.SIGKILL)
     assert err.count("dispatching from") == 1 and "the dispatcher process ended" not in err, err
+
+
+WARM = """
+import os, sys, time, ray
+from worker.dispatcher import start_ray
+start_ray(None, num_cpus=2)
+
+@ray.remote
+def seen():  # defined here, pickled by value: running it imports nothing of ours
+    return os.getpid(), "worker.tasks" in sys.modules, "numba.np.arraymath" in sys.modules
+
+warm, deadline = set(), time.monotonic() + 120
+while len(warm) < 2 and time.monotonic() < deadline:
+    warm |= {pid for pid, *ready in ray.get([seen.remote(), seen.remote()]) if ready == [True, True]}
+    time.sleep(0.2)
+print(len(warm))
+"""
+
+
+def test_an_embedded_rays_workers_are_ready_before_the_first_trial(tmp_path):
+    """Each CPU's worker process has imported the trials' module and made numba's first compiled
+    call (numba's own NumPy implementations loaded) with no trial run: what a first trial would
+    spend about a second on is done while Ray waits for work."""
+    out = subprocess.run([sys.executable, "-c", WARM], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split()[-1] == "2", out.stderr
 
 
 @pytest.mark.slow
