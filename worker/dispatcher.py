@@ -20,6 +20,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterator
+from concurrent.futures import Future
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
@@ -61,10 +62,18 @@ def start_ray(address: str | None, num_cpus: int | None = None) -> bool:
         # its worker processes start with their first task: started now, they are ready
         # when the first trials come (not waited for; their outcome is not needed)
         for _ in range(int(ray.cluster_resources().get("CPU", 0))):
-            warm_up_task.remote()
+            warm_up_task.remote().future().add_done_callback(_warm_up_done)
     if sigterm is not None:
         signal.signal(signal.SIGTERM, sigterm)
     return True
+
+
+def _warm_up_done(future: Future) -> None:
+    """A warm-up that failed is said (its worker's first trial then pays for the start)."""
+    if not future.cancelled() and (error := future.exception()) is not None:
+        cause = error.cause if isinstance(error, RayTaskError) else error
+        log.warning("a Ray worker's warm-up failed, its first trial will start slower: %s: %s",
+                    type(cause).__name__, cause)
 
 
 def stop_ray() -> None:

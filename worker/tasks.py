@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import ray
 
-from core.envs import step
+from core.envs import environment, step
 from core.trial import Prepared, TrialResult, prepare, run_prepared, timed
 from core.workspace import Workspace
 from service.store.claims import ClaimedTrial
@@ -85,4 +85,5 @@ def warm_up_task() -> None:
     second: import this module (Ray does, to run this), and numba's first compiled call, which
     loads numba's own implementations of NumPy (0.3-0.5 s) before the kernel it calls."""
     lower_priority()
-    step("cartpole", np.zeros(4), 0.0)
+    cartpole = environment("cartpole")
+    step(cartpole.name, np.zeros(len(cartpole.variables)), 0.0)

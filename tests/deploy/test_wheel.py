@@ -4,6 +4,7 @@ and the specs travel inside the package."""
 
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -25,13 +26,26 @@ def run(*command, cwd=None, env=None) -> str:
     return out.stdout + out.stderr
 
 
+def sources(into: Path) -> Path:
+    """A copy of the files a commit of this checkout would hold (tracked, and new ones git does
+    not ignore): setuptools builds in the source tree, and a module left in a checkout's
+    ``build/lib`` by an earlier build would go into the wheel although the sources lost it."""
+    files = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"], cwd=ROOT,
+                           capture_output=True, text=True, check=True).stdout.split("\0")
+    for name in filter(None, files):
+        if (ROOT / name).is_file():  # a tracked file deleted from the working tree is not copied
+            (into / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, into / name)
+    return into
+
+
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory) -> Path:
     """A fresh venv with the wheel installed; the pinned dependencies are this environment's
     own (a path in a .pth file: its site-packages' own .pth files, this checkout's editable
     install among them, are not read from there), so nothing is downloaded but the build's."""
     tmp = tmp_path_factory.mktemp("wheel")
-    run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", tmp / "dist", ROOT)
+    run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", tmp / "dist", sources(tmp / "src"))
     (wheel,) = (tmp / "dist").glob("mlsweep-*.whl")
     venv = tmp / "venv"
     run(sys.executable, "-m", "venv", venv)

@@ -157,6 +157,30 @@ def test_an_embedded_rays_workers_are_ready_before_the_first_trial(tmp_path):
     assert out.stdout.split()[-1] == "2", out.stderr
 
 
+BROKEN_WARM_UP = """
+import logging, time, ray
+import worker.dispatcher
+logging.basicConfig(level=logging.WARNING)
+
+@ray.remote(max_retries=0)
+def broken():
+    raise RuntimeError("no compiled code here")
+
+worker.dispatcher.warm_up_task = broken
+worker.dispatcher.start_ray(None, num_cpus=2)
+time.sleep(5)
+"""
+
+
+def test_a_failed_warm_up_is_said(tmp_path):
+    """Nothing waits for a warm-up, so one that fails says so in the log, with its cause."""
+    out = subprocess.run([sys.executable, "-c", BROKEN_WARM_UP], cwd=tmp_path, capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stderr
+    said = "a Ray worker's warm-up failed, its first trial will start slower: RuntimeError: no compiled code here"
+    assert out.stderr.count(said) == 2, out.stderr
+
+
 @pytest.mark.slow
 def test_sigkill_mid_sweep_then_restart_finishes_every_trial_once(tmp_path):
     db_url = f"sqlite:///{tmp_path / 'crash.db'}"
