@@ -9,7 +9,7 @@ the default parameters would underestimate it). The priors are set from that mea
 ``--calibrate`` prints them, per environment and algorithm, over every sampled configuration.
 
     .venv/bin/python bench/bench_core.py [--quick] [--estimate-only] [--calibrate] [--specs specs/next]
-    .venv/bin/python bench/bench_core.py --calibrate-from REPORT/mlsweep.db --probe S   # after mlsweep reproduce
+    .venv/bin/python bench/bench_core.py --calibrate-from REPORT/mlsweep.db [--probe S]   # after mlsweep reproduce
 
 Run by hand, not in CI: the figures are medians of a few runs on a shared machine.
 """
@@ -30,7 +30,15 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
-from core.costs import PROBE, CostModel, host_cpu, machine_priors, probe_seconds, trial_cpu_seconds  # noqa: E402
+from core.costs import (  # noqa: E402
+    PROBE,
+    CostModel,
+    host_cpu,
+    machine_priors,
+    machine_scale,
+    probe_seconds,
+    trial_cpu_seconds,
+)
 from service.store.specs import SweepSpec, expand  # noqa: E402
 from tests.reference.agents import reference_trial  # noqa: E402
 
@@ -81,8 +89,8 @@ def main() -> None:
     parser.add_argument("--specs", type=Path, default=SPECS, help=f"the sweeps to estimate (default {SPECS})")
     parser.add_argument("--calibrate-from", metavar="DB", help="print the priors a finished reproduction's database"
                         " (its trials' CPU time) measured, and stop")
-    parser.add_argument("--probe", type=float, metavar="S", help="with --calibrate-from: the probe's seconds that"
-                        " mlsweep reproduce printed at the start of that run (else 10 probes are timed now)")
+    parser.add_argument("--probe", type=float, metavar="S", help="with --calibrate-from: the probe's seconds on"
+                        " the machine that ran it (else the median of 10 timed now, each in a new process)")
     args = parser.parse_args()
     if args.calibrate_from:
         return calibrate_from(args.calibrate_from, args.probe)
@@ -126,11 +134,11 @@ def speeds(args: argparse.Namespace) -> None:
 
 def calibrate_from(db: str, start_probe: float | None = None, probes: int = 10) -> None:
     """The cost per step of every trial a database holds, per environment and algorithm: the
-    priors as a full reproduction measured them (all its configurations and seeds, run as they run);
-    and the probe's time: ``start_probe``, the one `mlsweep reproduce` timed before that run and
-    printed -- the estimates scale the priors by such a probe, which reads faster on a machine that
-    has idled than the machine then runs -- or else the median of ``probes`` timed now, each in a new
-    process (on the machine that ran the reproduction, with nothing else running)."""
+    priors as a full reproduction measured them (all its configurations and seeds, run as they run:
+    a kind of CPU's priors stand at that speed, core.costs); and the probe's time with them, which
+    only a CPU of no known kind is scaled by (the default priors): ``start_probe``, or else the
+    median of ``probes`` timed now, each in a new process (on the machine that ran the
+    reproduction, with nothing else running)."""
     from service.store.costs import observed
     from service.store.engine import Store
 
@@ -166,12 +174,12 @@ def warm(kinds: list[tuple[str, str]]) -> None:
 
 def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
     """The sweeps of ``specs`` (the thesis'): the priors' estimate (what a submit prints on an empty
-    database, and scaled by this machine's probe, what mlsweep reproduce prints) beside full-length
+    database, and scaled by ``core.costs.machine_scale``, what mlsweep reproduce prints) beside full-length
     trials of each sweep's configurations (seed 0; ``per_sweep`` of them, a fixed choice: a sample
     of a grid misses by 10 % and more what its trials cost, which depends on their parameters).  The
     trials run as a reproduction runs them, one a CPU at a time (two at once run slower than one
     alone), and cost their CPU time, as the cost model learns it; the probe runs alone before
-    each sweep's sample, as mlsweep reproduce runs it before its trials."""
+    each sweep's sample, as mlsweep reproduce runs it before its trials on a CPU of no known kind."""
     cpus = os.cpu_count() or 1
     sweeps = [(path.stem, SweepSpec.model_validate_json(path.read_text())) for path in sorted(specs.glob("*.json"))]
     kinds = sorted({(spec.env, spec.algorithm) for _, spec in sweeps})
@@ -194,9 +202,9 @@ def estimate(specs: Path, per_sweep: int | None, calibrate: bool) -> None:
             seen.update(c.hash for c in configs)
             rows.append((name, spec, trials, seconds))
     probes.append(probe_seconds())
-    priors, scaled = CostModel(), CostModel(prior_scale=statistics.median(probes) / machine_priors().probe_seconds)
-    print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled by this machine's"
-          f" probe ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep or 'all'} of each sweep's"
+    priors, scaled = CostModel(), CostModel(prior_scale=machine_scale())
+    print(f"estimated work of the sweeps of {specs}: the priors (as mlsweep submit), scaled for this machine"
+          f" ({scaled.prior_scale:.2f}: as mlsweep reproduce), and {per_sweep or 'all'} of each sweep's"
           f" configurations run at full length, {cpus} at a time (CPU seconds)")
     print(f"{'sweep':26s} {'algorithm':10s} {'trials':>7s} {'steps':>15s} {'prior h':>8s} {'scaled h':>9s}"
           f" {'s/trial':>8s} {'core-hours':>11s}")

@@ -13,7 +13,8 @@ beside ours, with their ratio. Each of our measurements is repeated ``--repeat``
 trials (the grid moved by a hair each time: a stored trial is never run again) and the
 median printed.  Each cp-trace sweep is followed by the same trials on bare Ray, as the dispatcher
 packs and collects them but with nothing claimed, leased or stored: the ratio no service around
-these trials could beat, printed beside the service's.
+these trials could beat, printed beside the service's; and bare Ray's against the trials' whole
+time in their tasks (their set-up too), which says how much of that is the trials' own.
 """
 
 import argparse
@@ -55,10 +56,11 @@ def run(client: TestClient, spec: dict) -> tuple[float, list[dict]]:
     return wall, client.get(f"/sweeps/{sid}/trials").json()["trials"]
 
 
-def bare_ray(spec: dict, trials: list[dict]) -> tuple[float, float]:
+def bare_ray(spec: dict, trials: list[dict]) -> tuple[float, float, float]:
     """Wall seconds of the sweep's trials on bare Ray as the dispatcher batches and collects them
     (in the service's order, at the cost per step ``trials`` measured), with no database -- the
-    path around the trials that is Ray's and the batching's alone -- and their seconds' sum."""
+    path around the trials that is Ray's and the batching's alone -- their seconds' sum, and the
+    sum of their whole times in their tasks (their set-up too: the tables, the streams)."""
     configs, seeds = expand(SweepSpec.model_validate(spec), max_trials=10**9)
     claimed = [ClaimedTrial(i * len(seeds) + j, i, seed, c.env, c.algorithm, c.params, c.steps, c.curve_points)
                for i, c in enumerate(configs) for j, seed in enumerate(seeds)]
@@ -67,14 +69,15 @@ def bare_ray(spec: dict, trials: list[dict]) -> tuple[float, float]:
     dispatcher = Dispatcher(sessions=None, costs=costs)  # type: ignore[arg-type] - nothing is claimed or stored
     capacity = dispatcher.capacity()
     dispatcher._claimed.extend(claimed)
-    start, busy, done = time.perf_counter(), 0.0, 0
+    start, busy, whole, done = time.perf_counter(), 0.0, 0.0, 0
     while done < len(claimed):
         dispatcher._submit(capacity)
         for _, out, error in dispatcher._wait(timeout=1.0):
             assert out is not None, error
             busy += out["result"].seconds
+            whole += out["wall_seconds"]
             done += 1
-    return time.perf_counter() - start, busy
+    return time.perf_counter() - start, busy, whole
 
 
 def tune_trial(config: dict) -> dict:
@@ -133,7 +136,7 @@ def main() -> None:
             print(f"mlsweep, 1,000 trials of 100 steps: median {statistics.median(walls):6.2f} s wall of "
                   f"{args.repeat} ({', '.join(f'{w:.2f}' for w in walls)}), {ours:6.0f} trials/s (goal >= 1,000)")
             if not args.skip_cp_trace:
-                ratios, bare = [], []
+                ratios, bare, bare_whole = [], [], []
                 for k in range(args.repeat):
                     service_cpu = time.process_time()  # this process: the API, the dispatcher, Ray's driver
                     wall, trials = run(client, moved(CP_TRACE, k))
@@ -141,13 +144,17 @@ def main() -> None:
                     busy = sum(t["seconds"] for t in trials)
                     trial_cpu = sum(t["cpu_seconds"] or t["seconds"] for t in trials)
                     ratios.append(wall / (busy / cpus))
-                    bare_wall, bare_busy = bare_ray(moved(CP_TRACE, k), trials)
+                    bare_wall, bare_busy, bare_in_tasks = bare_ray(moved(CP_TRACE, k), trials)
                     bare.append(bare_wall / (bare_busy / cpus))
+                    bare_whole.append(bare_wall / (bare_in_tasks / cpus))
                     print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = "
-                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}, on bare Ray {bare[-1]:.3f}  (trials' CPU"
-                          f" {trial_cpu / busy:.0%} of their seconds; the service's process {service_cpu:.2f} CPU-s)")
+                          f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}, on bare Ray {bare[-1]:.3f}"
+                          f" ({bare_whole[-1]:.3f} of the trials' whole time)  (trials' CPU {trial_cpu / busy:.0%}"
+                          f" of their seconds;"
+                          f" the service's process {service_cpu:.2f} CPU-s)")
                 print(f"cp-trace ratio, median of {args.repeat}: {statistics.median(ratios):.3f} (goal <= 1.05); "
-                      f"the same trials on bare Ray, batched as the dispatcher does: {statistics.median(bare):.3f}")
+                      f"the same trials on bare Ray, batched as the dispatcher does: {statistics.median(bare):.3f}, "
+                      f"{statistics.median(bare_whole):.3f} of their whole time in their tasks (their set-up too)")
         if not args.skip_tune:
             for reuse in (True, False) if args.tune_defaults else (True,):
                 wall = run_tune(f"{tmp}/tune-{reuse}", reuse)

@@ -11,12 +11,15 @@ empty one, from priors measured on the thesis' own configurations on 2-core mach
 Priors hold for the kind of CPU they were measured on, and not by one factor: on a Zen 3 the
 thesis' trials took 1.70-2.27 times their time on a Zen 5 by kind (cart pole's double actor-critic
 least, mountain car's AC most).  So each kind of CPU the sweeps have run on has priors of its own
-(``PRIORS``, by the name of the CPU numba compiles for), measured there by ``bench/bench_core.py
---calibrate-from`` a full reproduction against the probe it started with; any other CPU takes the
-default ones.  Machines of one kind differ in speed too (a VM's host, its load), so the priors are
-scaled, by a probe -- a short fixed trial timed here against its time where they were measured
-(``probe_scale``) -- for trials that run on this machine, or else by what a database's trials
-measured against them.
+(``PRIORS``, by the name of the CPU numba compiles for), at the speed full reproductions ran there
+(``bench/bench_core.py --calibrate-from`` their databases), and they are used as they are.  Any
+other CPU takes the default ones scaled by a probe -- a short fixed trial timed here against its
+time where they were measured (``machine_scale``) -- for trials that run on this machine, or else
+by what a database's trials measured against them.  A probe is not used where priors of the
+CPU's own kind exist: on a shared VM half a second catches a moment, not a run (on Zen 5s the
+probe timed at a full reproduction's start read 1.27-2.10 times its fast moments, while the
+reproductions' trials then ran at 1.21-1.34 times), and once a sweep's trials finish, what they
+measured takes over.
 """
 
 import os
@@ -29,10 +32,15 @@ from typing import Any, NamedTuple
 
 class Priors(NamedTuple):
     """What trials cost on one kind of CPU where none of their kind has finished yet: seconds per
-    step by environment and algorithm, and the probe's CPU time alone (``PROBE``)."""
+    step by environment and algorithm, and the probe's CPU time alone (``PROBE``) on a machine
+    that ran them so."""
 
     per_step: Mapping[tuple[str, str], float]
     probe_seconds: float
+
+    def scaled(self, factor: float) -> "Priors":
+        """The same priors on a machine ``factor`` times slower."""
+        return Priors({k: v * factor for k, v in self.per_step.items()}, self.probe_seconds * factor)
 
 
 # A 2-core AMD EPYC Zen 5 VM. Cart pole and mountain car as two full reproductions of the thesis
@@ -48,14 +56,21 @@ class Priors(NamedTuple):
 # thesis_double_ac on mountain car, which no sweep runs, the median of 3 runs of 100,000 steps at its
 # defaults; the probe, the median of 10, each in a new process as `mlsweep reproduce` times it, around
 # the calibrations that day (0.0518-0.0553 s)
-ZEN5 = Priors({("cartpole", "ac"): 1.32e-6, ("cartpole", "catv"): 1.86e-6, ("cartpole", "double_ac"): 2.34e-6,
-               ("mountaincar", "ac"): 1.20e-6, ("mountaincar", "catv"): 1.19e-6, ("mountaincar", "double_ac"): 1.38e-6,
-               ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
-               ("acrobot", "ac"): 2.50e-6, ("acrobot", "catv"): 2.57e-6, ("acrobot", "double_ac"): 3.51e-6,
-               ("cartpole", "thesis_ac"): 12.3e-6, ("cartpole", "thesis_catv"): 35.1e-6,
-               ("cartpole", "thesis_double_ac"): 152e-6, ("mountaincar", "thesis_ac"): 3.23e-6,
-               ("mountaincar", "thesis_catv"): 9.71e-6, ("mountaincar", "thesis_double_ac"): 138e-6},
-              probe_seconds=0.0524)
+_ZEN5_AT_PROBE = Priors(
+    {("cartpole", "ac"): 1.32e-6, ("cartpole", "catv"): 1.86e-6, ("cartpole", "double_ac"): 2.34e-6,
+     ("mountaincar", "ac"): 1.20e-6, ("mountaincar", "catv"): 1.19e-6, ("mountaincar", "double_ac"): 1.38e-6,
+     ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
+     ("acrobot", "ac"): 2.50e-6, ("acrobot", "catv"): 2.57e-6, ("acrobot", "double_ac"): 3.51e-6,
+     ("cartpole", "thesis_ac"): 12.3e-6, ("cartpole", "thesis_catv"): 35.1e-6,
+     ("cartpole", "thesis_double_ac"): 152e-6, ("mountaincar", "thesis_ac"): 3.23e-6,
+     ("mountaincar", "thesis_catv"): 9.71e-6, ("mountaincar", "thesis_double_ac"): 138e-6},
+    probe_seconds=0.0524)
+# Those are the machine in its fast moments, as its probe read 0.0524 s. The four full reproductions
+# on Zen 5s after them (2026-12-25, out of sample) ran their trials at 1.34, 1.30, 1.28 and 1.21 times
+# them by CPU time, 1.28 on average, while the probes timed at their starts read 1.75, 1.49, 1.27 and
+# 2.10: the priors of this kind stand at that average
+ZEN5_RUN_SPEED = 1.28
+ZEN5 = _ZEN5_AT_PROBE.scaled(ZEN5_RUN_SPEED)
 # A 2-core AMD EPYC Zen 3 VM, 2026-12-24, the same ways: cart pole and mountain car from a full
 # reproduction (its 5,220 trials took 1.70-2.27 of their Zen 5 priors by kind, 2.06 in all), the
 # others at seed 0; the probe the median of 10 in new processes (0.0952-0.1063 s)
@@ -152,6 +167,10 @@ def probe_seconds() -> float:
 
 
 @cache
-def probe_scale() -> float:
-    """How much longer than on the priors' machine a step takes here (once a process: ~0.5 s)."""
-    return probe_seconds() / machine_priors().probe_seconds
+def machine_scale() -> float:
+    """How much longer than its priors a step takes here: 1 on a kind of CPU with priors of its
+    own; on any other, the probe's time here over its time with the default priors (once a
+    process: ~0.5 s)."""
+    if host_cpu() in PRIORS:
+        return 1.0
+    return probe_seconds() / DEFAULT_PRIORS.probe_seconds

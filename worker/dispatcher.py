@@ -283,7 +283,8 @@ class Dispatcher:
                 if o.result is None:
                     finished.append((o.trial_id, None, o.error))
                     continue
-                finished.append((o.trial_id, {"result": o.result, "node_id": out["node_id"]}, None))
+                finished.append((o.trial_id, {"result": o.result, "node_id": out["node_id"],
+                                              "wall_seconds": o.wall_seconds}, None))
                 # the steps' CPU time: what the trial costs whatever else the machine runs
                 self.costs.observe(c.env, c.algorithm, c.steps, o.result.cpu_seconds or o.result.seconds,
                                    setup_seconds=o.wall_seconds - o.result.seconds)

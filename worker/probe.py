@@ -1,6 +1,6 @@
-"""This machine's speed against the machine the cost priors were measured on
-(``core.costs.probe_scale``), measured in a child process: the service's own process neither
-compiles the probe's trial nor waits for it, and its estimates use the figure once it is there.
+"""This machine's speed against the cost priors (``core.costs.machine_scale``: 1 where its kind of
+CPU has priors of its own, else a probe), found in a child process: the service's own process
+neither compiles the probe's trial nor waits for it, and its estimates use the figure once it is there.
 
 For a service whose dispatcher runs its trials on this machine (`mlsweep serve` on an embedded
 Ray); a cluster's machines are not this one, and there the database's trials scale the priors.
@@ -13,7 +13,7 @@ import threading
 
 from worker.child import die_with_parent
 
-PROBE = "from core.costs import probe_scale; print(probe_scale())"
+PROBE = "from core.costs import machine_scale; print(machine_scale())"
 
 
 class MachineProbe:

@@ -4,7 +4,7 @@ answers the HTTP API gives (`mlsweep reproduce` without `--url`: no HTTP inside 
 ``LocalService`` has the methods of ``service.client.Client`` that the command line uses, so
 either serves the same code; its dispatcher runs in a thread of this process, on an embedded
 Ray, while it is open.  Its trials run on this machine, so its estimates scale the priors by
-this machine's speed (``core.costs.probe_scale``).
+this machine's speed (``core.costs.machine_scale``: a probe, where the CPU's kind has no priors).
 """
 
 import json
@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from sqlalchemy import select
 
-from core.costs import probe_scale
+from core.costs import machine_scale
 from service.analysis.report import SweepData, fetch
 from service.settings import Settings
 from service.store import costs, pages, queue, results
@@ -42,7 +42,7 @@ class LocalService:
             sweep_id = queue.enqueue_sweep(session=session, name=parsed.name, spec=parsed.model_dump(mode="json"),
                                            configs=configs, seeds=seeds).id
         with self.store.read() as session:  # outside the write: a probe would hold it up to a second
-            created = costs.submitted(session, sweep_id, len(configs), len(configs) * len(seeds), probe_scale)
+            created = costs.submitted(session, sweep_id, len(configs), len(configs) * len(seeds), machine_scale)
         if self.after_submit:
             self.after_submit()
         return created
@@ -53,7 +53,7 @@ class LocalService:
 
     def work(self, sweep_ids: list[int]) -> dict[str, Any]:
         with self.store.read() as session:
-            e = costs.estimate(session, sweep_ids, probe_scale)
+            e = costs.estimate(session, sweep_ids, machine_scale)
         return {"sweeps": sweep_ids, "to_run": e.trials, "estimated_seconds": e.seconds}
 
     def results(self, sweep_id: int) -> list[dict[str, Any]]:
@@ -81,11 +81,11 @@ class LocalService:
 @contextmanager
 def local_service(db: str, lease_seconds: float = 60.0) -> Iterator[LocalService]:
     """A ``LocalService`` on ``db`` with its dispatcher running, for as long as it is open.  This
-    machine's probe for the estimates is timed first, alone: timed at the first submit, beside the
-    first trials, it held the dispatcher's thread for half a second (compiled code keeps the GIL),
-    and the first trials started 0.7 s after they were claimed."""
+    machine's probe for the estimates, where it needs one, is timed first, alone: timed at the
+    first submit, beside the first trials, it held the dispatcher's thread for half a second
+    (compiled code keeps the GIL), and the first trials started 0.7 s after they were claimed."""
     upgrade(db)
-    probe_scale()
+    machine_scale()
     with closing(Store.open(db, pool_size=2)) as store, \
             dispatching(store.writes, lease_seconds, is_sqlite(db)) as dispatcher:
         yield LocalService(store, Settings(db=db, lease_seconds=lease_seconds), dispatcher.nudge)

@@ -258,7 +258,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
             client = Client(args.url)
         else:  # the store and a dispatcher in this process, on SQLite in the output folder
             client = stack.enter_context(local_service(f"sqlite:///{out / 'mlsweep.db'}"))
-            print(f"this machine's probe: {_probe()}", file=sys.stderr)
+            print(f"estimates for this machine: {_machine()}", file=sys.stderr)
         submitted = {}
         for i in ids:
             spec = scaled(json.loads(specs[i].read_text()), args.seeds, args.steps_scale)
@@ -376,6 +376,9 @@ class Progress:
             self.last = (bar, now)
 
 
+ENDED = ("done", "failed", "cancelled")  # a sweep's statuses that no longer change
+
+
 def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int],
                     refresh: float = 30.0) -> list[dict[str, Any]]:
     """Poll the sweeps, showing their trials' progress summed, until every one has ended; with
@@ -384,10 +387,12 @@ def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int],
     ours), and the estimate printed before the run cannot know it."""
     progress = Progress()
     left, asked = "", -refresh
+    ended: dict[int, dict[str, Any]] = {}  # asked no more: a reproduction's 14 views a second were 2 % of a CPU
     while True:
-        sweeps = [client.sweep(i) for i in sweep_ids]
+        sweeps = [ended.get(i) or client.sweep(i) for i in sweep_ids]
+        ended.update((i, s) for i, s in zip(sweep_ids, sweeps, strict=True) if s["status"] in ENDED)
         total = {k: sum(s["progress"][k] for s in sweeps) for k in sweeps[0]["progress"]}
-        finished = all(s["status"] in ("done", "failed", "cancelled") for s in sweeps)
+        finished = len(ended) == len(sweep_ids)
         if not finished and time.monotonic() - asked >= refresh:
             left, asked = _left(client.work(sweep_ids)), time.monotonic()
         progress.show(total, finished, "" if finished else left)
@@ -396,12 +401,16 @@ def wait_for_sweeps(client: "Client | LocalService", sweep_ids: list[int],
         time.sleep(1.0)
 
 
-def _probe() -> str:
-    """The probe the estimates were scaled by, as ``bench_core.py --calibrate-from DB --probe`` takes it."""
-    from core.costs import host_cpu, machine_priors, probe_scale
+def _machine() -> str:
+    """What the estimates take this machine's speed to be (``core.costs.machine_scale``)."""
+    from core.costs import PRIORS, host_cpu, machine_priors, machine_scale
 
-    scale = probe_scale()
-    return f"{scale * machine_priors().probe_seconds:.4f} s, {scale:.2f} times the {host_cpu()} priors' machine"
+    cpu = host_cpu()
+    if cpu in PRIORS:
+        return f"{cpu}, the priors of its kind of CPU (the speed full reproductions ran at there)"
+    scale = machine_scale()
+    return (f"{cpu}, no priors of its own: the default priors scaled by its probe, "
+            f"{scale * machine_priors().probe_seconds:.4f} s, {scale:.2f} times theirs")
 
 
 def _left(estimate: dict[str, Any]) -> str:

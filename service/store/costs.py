@@ -41,7 +41,7 @@ def model(session: Session) -> CostModel:
 def estimate(session: Session, sweep_ids: Sequence[int], probe: Callable[[], float] | None = None) -> Estimate:
     """The work of the sweeps' trials that are not done, each trial once however many of the sweeps
     hold it (a trial another sweep finished costs nothing).  Kinds of trial that no finished trial
-    measured cost their priors, scaled by ``probe()`` where it is given (``core.costs.probe_scale``:
+    measured cost their priors, scaled by ``probe()`` where it is given (``core.costs.machine_scale``:
     the trials run on this machine), else as the measured kinds ran against theirs."""
     left = (select(Trial.id, Trial.config_id).join(SweepTrial, SweepTrial.trial_id == Trial.id)
             .where(SweepTrial.sweep_id.in_(sweep_ids), Trial.status != TrialStatus.done).distinct().subquery())

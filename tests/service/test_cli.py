@@ -102,6 +102,28 @@ def test_waiting_shows_the_time_left_asked_again_every_interval(capsys, monkeypa
     assert any(line.endswith("~1.0 min left on 2 CPUs)") for line in lines)
 
 
+def test_waiting_asks_no_more_of_a_sweep_that_ended(capsys, monkeypatch):
+    """A sweep that ended no longer changes: the poll asks only for the others (a reproduction's
+    fourteen sweeps, asked every second, were 2 % of a CPU), and the progress still sums them all."""
+    monkeypatch.setattr("service.cli.main.time.sleep", lambda s: None)
+    polls = {1: iter([2, 4]), 2: iter([0, 1, 2, 3, 4])}
+    asked = []
+
+    class Service:
+        def sweep(self, sweep_id):  # noqa: ANN001, ANN202 - the client's
+            asked.append(sweep_id)
+            n = next(polls[sweep_id])
+            return {"status": "done" if n == 4 else "running", "progress": counts(n)}
+
+        def work(self, sweep_ids):  # noqa: ANN001, ANN202 - the client's
+            return {"sweeps": sweep_ids, "to_run": 0, "estimated_seconds": 0.0}
+
+    sweeps = wait_for_sweeps(Service(), [1, 2])
+    assert asked == [1, 2, 1, 2, 2, 2, 2]
+    assert [s["status"] for s in sweeps] == ["done", "done"]
+    assert capsys.readouterr().err.splitlines()[-1].endswith("8/8 (running 0, failed 0)")
+
+
 def test_serve_freezes_its_start_up_out_of_the_garbage_collector(tmp_path, monkeypatch):
     """`mlsweep serve` leaves the objects of its start out of every later collection, whose full
     walks of them held every request up otherwise (``service.heap.settle_heap``)."""

@@ -102,7 +102,7 @@ def test_a_local_estimate_scales_the_priors_by_this_machines_probe(tmp_path, mon
     from service.store.migrate import upgrade
 
     probes = []
-    monkeypatch.setattr("service.cli.local.probe_scale", lambda: probes.append(1) or 1.5)
+    monkeypatch.setattr("service.cli.local.machine_scale", lambda: probes.append(1) or 1.5)
     db = f"sqlite:///{tmp_path / 'probe.db'}"
     upgrade(db)
     store = Store.open(db, pool_size=2)
@@ -125,8 +125,8 @@ def test_a_local_estimate_scales_the_priors_by_this_machines_probe(tmp_path, mon
 
 def test_the_probe_is_the_median_cpu_time_of_its_trial_here(monkeypatch):
     """Timings are not asserted (a shared machine): the probe runs its declared trial, a short one
-    first to load it, and takes the median CPU time of the timed runs; the scale is that over
-    this machine's priors' probe time."""
+    first to load it, and takes the median CPU time of the timed runs; on a CPU of no kind with
+    priors of its own the scale is that over the default priors' probe time."""
     from core import costs
 
     calls, times = [], iter([9.0, 0.3, 0.1, 0.5, 0.2, 0.4])
@@ -139,8 +139,33 @@ def test_the_probe_is_the_median_cpu_time_of_its_trial_here(monkeypatch):
     assert costs.probe_seconds() == 0.3  # the median of the 5 timed runs, not the first
     env, algorithm, params, steps = costs.PROBE
     assert calls == [(env, algorithm, params, 10)] + [(env, algorithm, params, steps)] * costs.PROBE_REPEATS
-    monkeypatch.setattr(costs, "probe_seconds", lambda: 2 * costs.machine_priors().probe_seconds)
-    assert costs.probe_scale.__wrapped__() == pytest.approx(2.0)
+    monkeypatch.setattr(costs, "probe_seconds", lambda: 2 * costs.DEFAULT_PRIORS.probe_seconds)
+    monkeypatch.setenv("NUMBA_CPU_NAME", "a-cpu-not-measured")
+    assert costs.machine_scale.__wrapped__() == pytest.approx(2.0)
+
+
+def test_a_kind_of_cpu_with_priors_of_its_own_is_not_probed(monkeypatch):
+    """Its priors stand at the speed full reproductions ran at there, which a half-second probe
+    on a shared machine knows less well than they do: they are taken as they are."""
+    from core import costs
+
+    monkeypatch.setattr(costs, "probe_seconds", lambda: pytest.fail("probed"))
+    for cpu in costs.PRIORS:
+        monkeypatch.setenv("NUMBA_CPU_NAME", cpu)
+        assert costs.machine_scale.__wrapped__() == 1.0
+
+
+def test_the_zen5_priors_stand_at_its_full_reproductions_speed():
+    """Measured in the machine's fast moments, then brought to the speed full reproductions ran at:
+    every kind by the same factor, the probe's time with them, so that a CPU of no known kind,
+    scaled by its probe against the default priors, is estimated as before."""
+    from core import costs
+
+    fast, factor = costs._ZEN5_AT_PROBE, costs.ZEN5_RUN_SPEED
+    assert costs.ZEN5.per_step == pytest.approx({k: v * factor for k, v in fast.per_step.items()})
+    assert costs.ZEN5.probe_seconds == pytest.approx(fast.probe_seconds * factor)
+    for k, v in costs.ZEN5.per_step.items():
+        assert v / costs.ZEN5.probe_seconds == pytest.approx(fast.per_step[k] / fast.probe_seconds)
 
 
 def test_the_priors_are_those_of_this_machines_kind_of_cpu(monkeypatch):

@@ -23,8 +23,9 @@ def test_tiny_reproduction_writes_the_report(tmp_path, local_ray, capsys):
     out = tmp_path / "report"
     ids = ["cp-trace", "cp-low-step-clipped", "cp-single", "mc-trace", "mc-low-step-clipped", "mc-single"]
     assert main(["reproduce", *ids, "--seeds", "3", "--steps-scale", "0.01", "--out", str(out)]) == 0
-    # the probe the estimates were scaled by, for bench_core.py --calibrate-from DB --probe
-    assert re.search(r"^this machine's probe: 0\.\d{4} s, \d+\.\d\d times the \S+ priors' machine$",
+    # what the estimates took this machine's speed to be
+    assert re.search(r"^estimates for this machine: \S+, (the priors of its kind of CPU \(|no priors of its own: "
+                     r"the default priors scaled by its probe, 0\.\d{4} s, \d+\.\d\d times theirs$)",
                      capsys.readouterr().err, re.MULTILINE)
     text = (out / "README.md").read_text()
     for key in ids:

@@ -63,9 +63,9 @@ def read_sweep(session: Session, sweep_id: int) -> SweepOut:
 
 
 def machine_speed(request: Request) -> Callable[[], float] | None:
-    """This machine's probe (``core.costs.probe_scale``) where the service's trials run here and it
-    has been measured (``mlsweep serve`` on an embedded Ray); else None: the database's trials
-    scale the priors."""
+    """This machine's speed (``core.costs.machine_scale``) where the service's trials run here and it
+    is known (``mlsweep serve`` on an embedded Ray); else None: the database's trials scale the
+    priors."""
     probe = getattr(request.app.state, "prior_scale", None)
     scale = probe() if probe else None
     return (lambda: scale) if scale else None
