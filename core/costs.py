@@ -56,7 +56,7 @@ class Priors(NamedTuple):
 # thesis_double_ac on mountain car, which no sweep runs, the median of 3 runs of 100,000 steps at its
 # defaults; the probe, the median of 10, each in a new process as `mlsweep reproduce` times it, around
 # the calibrations that day (0.0518-0.0553 s)
-_ZEN5_AT_PROBE = Priors(
+ZEN5_AT_PROBE = Priors(
     {("cartpole", "ac"): 1.32e-6, ("cartpole", "catv"): 1.86e-6, ("cartpole", "double_ac"): 2.34e-6,
      ("mountaincar", "ac"): 1.20e-6, ("mountaincar", "catv"): 1.19e-6, ("mountaincar", "double_ac"): 1.38e-6,
      ("pendulum", "ac"): 1.03e-6, ("pendulum", "catv"): 1.52e-6, ("pendulum", "double_ac"): 2.04e-6,
@@ -70,7 +70,7 @@ _ZEN5_AT_PROBE = Priors(
 # them by CPU time, 1.28 on average, while the probes timed at their starts read 1.75, 1.49, 1.27 and
 # 2.10: the priors of this kind stand at that average
 ZEN5_RUN_SPEED = 1.28
-ZEN5 = _ZEN5_AT_PROBE.scaled(ZEN5_RUN_SPEED)
+ZEN5 = ZEN5_AT_PROBE.scaled(ZEN5_RUN_SPEED)
 # A 2-core AMD EPYC Zen 3 VM, 2026-12-24, the same ways: cart pole and mountain car from a full
 # reproduction (its 5,220 trials took 1.70-2.27 of their Zen 5 priors by kind, 2.06 in all), the
 # others at seed 0; the probe the median of 10 in new processes (0.0952-0.1063 s)

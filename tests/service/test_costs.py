@@ -161,7 +161,7 @@ def test_the_zen5_priors_stand_at_its_full_reproductions_speed():
     scaled by its probe against the default priors, is estimated as before."""
     from core import costs
 
-    fast, factor = costs._ZEN5_AT_PROBE, costs.ZEN5_RUN_SPEED
+    fast, factor = costs.ZEN5_AT_PROBE, costs.ZEN5_RUN_SPEED
     assert costs.ZEN5.per_step == pytest.approx({k: v * factor for k, v in fast.per_step.items()})
     assert costs.ZEN5.probe_seconds == pytest.approx(fast.probe_seconds * factor)
     for k, v in costs.ZEN5.per_step.items():
