@@ -150,8 +150,7 @@ def main() -> None:
                     print(f"cp-trace, 270 trials: {wall:.1f} s wall; sum of trial seconds / CPUs = "
                           f"{busy / cpus:.1f} s; ratio {ratios[-1]:.3f}, on bare Ray {bare[-1]:.3f}"
                           f" ({bare_whole[-1]:.3f} of the trials' whole time)  (trials' CPU {trial_cpu / busy:.0%}"
-                          f" of their seconds;"
-                          f" the service's process {service_cpu:.2f} CPU-s)")
+                          f" of their seconds; the service's process {service_cpu:.2f} CPU-s)")
                 print(f"cp-trace ratio, median of {args.repeat}: {statistics.median(ratios):.3f} (goal <= 1.05); "
                       f"the same trials on bare Ray, batched as the dispatcher does: {statistics.median(bare):.3f}, "
                       f"{statistics.median(bare_whole):.3f} of their whole time in their tasks (their set-up too)")
